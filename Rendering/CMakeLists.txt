@@ -7,6 +7,7 @@ set(classes
 # pipeline), each unit tested on its own; the mapper composes them. Their
 # headers are not wrapped, but they are exported for the unit tests.
 set(sources
+  ptCoveringPolygon.cxx
   ptRayIntegration.cxx
   ptReferenceRenderer.cxx
   ptTetraClassification.cxx
@@ -15,6 +16,7 @@ set(sources
   ptTransferFunction.cxx
   ptViewTransform.cxx)
 set(headers
+  ptCoveringPolygon.h
   ptRayIntegration.h
   ptReferenceRenderer.h
   ptTetraClassification.h

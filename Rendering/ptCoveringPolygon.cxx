@@ -1,0 +1,157 @@
+#include "ptCoveringPolygon.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pt
+{
+namespace
+{
+double Cross(const double o[2], const double a[2], const double b[2])
+{
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+// Andrew's monotone chain on four points: the hull's vertices,
+// counter-clockwise, collinear and repeated points dropped.
+int ConvexHull(const double points[4][2], double hull[4][2])
+{
+  int order[4] = { 0, 1, 2, 3 };
+  std::sort(order, order + 4, [&](int a, int b) {
+    return points[a][0] < points[b][0] || (points[a][0] == points[b][0] && points[a][1] < points[b][1]);
+  });
+  int chain[8];
+  int k = 0;
+  for (int i = 0; i < 4; ++i) // lower hull
+  {
+    while (k >= 2 && Cross(points[chain[k - 2]], points[chain[k - 1]], points[order[i]]) <= 0.0)
+    {
+      --k;
+    }
+    chain[k++] = order[i];
+  }
+  for (int i = 2, lower = k + 1; i >= 0; --i) // upper hull
+  {
+    while (k >= lower && Cross(points[chain[k - 2]], points[chain[k - 1]], points[order[i]]) <= 0.0)
+    {
+      --k;
+    }
+    chain[k++] = order[i];
+  }
+  const int n = std::max(k - 1, 1); // the last point repeats the first
+  for (int i = 0; i < n && i < 4; ++i)
+  {
+    hull[i][0] = points[chain[i]][0];
+    hull[i][1] = points[chain[i]][1];
+  }
+  return std::min(n, 4);
+}
+} // namespace
+
+int CoveringPolygon(const double points[4][2], double margin, double out[4][2], double mitreLimit)
+{
+  double hull[4][2];
+  const int n = ConvexHull(points, hull);
+  double area = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    area += Cross(hull[0], hull[i], hull[(i + 1) % n]);
+  }
+  double extent = 0.0;
+  int a = 0, b = 0; // the farthest pair
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      const double d =
+        std::hypot(points[j][0] - points[i][0], points[j][1] - points[i][1]);
+      if (d > extent)
+      {
+        extent = d;
+        a = i;
+        b = j;
+      }
+    }
+  }
+  // No area to speak of: the hull is a segment (or a point); grow its rectangle.
+  if (n < 3 || area <= 1e-12 * extent * extent || area <= 1e-24)
+  {
+    double u[2] = { 1.0, 0.0 };
+    if (extent > 0.0)
+    {
+      u[0] = (points[b][0] - points[a][0]) / extent;
+      u[1] = (points[b][1] - points[a][1]) / extent;
+    }
+    const double v[2] = { -u[1], u[0] };
+    // Extents of all four points along u and v around points[a].
+    double lo[2] = { 0.0, 0.0 }, hi[2] = { 0.0, 0.0 };
+    for (int i = 0; i < 4; ++i)
+    {
+      const double d[2] = { points[i][0] - points[a][0], points[i][1] - points[a][1] };
+      const double su = d[0] * u[0] + d[1] * u[1];
+      const double sv = d[0] * v[0] + d[1] * v[1];
+      lo[0] = std::min(lo[0], su);
+      hi[0] = std::max(hi[0], su);
+      lo[1] = std::min(lo[1], sv);
+      hi[1] = std::max(hi[1], sv);
+    }
+    const double corner[4][2] = { { lo[0] - margin, lo[1] - margin },
+      { hi[0] + margin, lo[1] - margin }, { hi[0] + margin, hi[1] + margin },
+      { lo[0] - margin, hi[1] + margin } };
+    for (int i = 0; i < 4; ++i)
+    {
+      out[i][0] = points[a][0] + corner[i][0] * u[0] + corner[i][1] * v[0];
+      out[i][1] = points[a][1] + corner[i][0] * u[1] + corner[i][1] * v[1];
+    }
+    return 4;
+  }
+  // Outward unit normals of the edges (counter-clockwise hull: to the right).
+  double normal[4][2];
+  for (int i = 0; i < n; ++i)
+  {
+    const double* p = hull[i];
+    const double* q = hull[(i + 1) % n];
+    const double len = std::hypot(q[0] - p[0], q[1] - p[1]);
+    normal[i][0] = (q[1] - p[1]) / len;
+    normal[i][1] = -(q[0] - p[0]) / len;
+  }
+  // Each vertex moves by the mitre m, m . n_in = m . n_out = margin, along
+  // the bisector of its two edges; shortened at sharp corners (a vertex
+  // moved outward along its bisector keeps the old polygon inside).
+  for (int i = 0; i < n; ++i)
+  {
+    const double* n0 = normal[(i + n - 1) % n];
+    const double* n1 = normal[i];
+    const double c = n0[0] * n1[0] + n0[1] * n1[1];
+    double m[2] = { n0[0] + n1[0], n0[1] + n1[1] };
+    const double len = std::hypot(m[0], m[1]);
+    if (len <= 0.0)
+    {
+      out[i][0] = hull[i][0];
+      out[i][1] = hull[i][1];
+      continue;
+    }
+    double scale = margin / std::max(1.0 + c, 1e-300);
+    if (len * scale > mitreLimit * margin || !std::isfinite(scale))
+    {
+      scale = mitreLimit * margin / len;
+    }
+    out[i][0] = hull[i][0] + scale * m[0];
+    out[i][1] = hull[i][1] + scale * m[1];
+  }
+  return n;
+}
+
+bool InsideConvexPolygon(const double polygon[][2], int n, const double p[2])
+{
+  for (int i = 0; i < n; ++i)
+  {
+    if (Cross(polygon[i], polygon[(i + 1) % n], p) < 0.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace pt
