@@ -1,5 +1,6 @@
 #include "vtkPTVolumeMapper.h"
 
+#include "ptCoveringPolygon.h"
 #include "ptRayIntegration.h"
 #include "ptTetraGeometry.h"
 #include "ptTetraClassification.h"
@@ -14,6 +15,7 @@
 #include "vtkCellDataToPointData.h"
 #include "vtkDataArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -105,10 +107,12 @@ struct vtkPTVolumeMapper::Internals
   // --- The exact method ---
   double Center[3] = { 0, 0, 0 };          // origin of the GPU's coordinates
   vtkMTimeType ExactGeometryBuiltFrom = 0; // world points' stamp
-  std::vector<float> CellData;             // 5 vec4 per cell (ptTetraGeometry)
-  std::vector<float> RelativePoints;       // world - Center, 3 per point
-  std::vector<std::uint32_t> FaceIndices;  // back faces, 3 point ids each
-  std::vector<float> FaceCells;            // the cell of each back face (exact below 2^24)
+  std::vector<float> CellData;             // 6 vec4 per cell: ptTetraGeometry about the centroid, centroid
+  std::vector<double> Clip;                // per frame, per point: clip coordinates
+  std::vector<double> Pixel;               // per frame, per point: window position
+  std::vector<unsigned char> Coverable;    // per frame, per point: usable in a covering polygon
+  std::vector<std::size_t> ExactOffsets;   // per frame, per slot: first vertex
+  std::vector<float> ExactVertices;        // per frame: clip position and cell (exact below 2^24)
   vtkMTimeType ExactTransferBuiltFrom = 0;
   std::vector<float> TransferScalars;      // union of control points
   std::vector<float> TransferValues;       // r, g, b, opacity at each
@@ -124,12 +128,9 @@ struct vtkPTVolumeMapper::Internals
   vtkNew<vtkOpenGLVertexArrayObject> FullScreenVAO;
   vtkNew<vtkOpenGLVertexArrayObject> ExactVAO;
   vtkShaderProgram* ExactAttributesBoundFor = nullptr;
-  vtkNew<vtkOpenGLBufferObject> ExactPoints;
-  vtkNew<vtkOpenGLBufferObject> ExactIndices;
+  vtkNew<vtkOpenGLBufferObject> ExactVertexBuffer;
   vtkNew<vtkOpenGLBufferObject> CellDataBuffer;
   vtkNew<vtkTextureObject> CellDataTexture;
-  vtkNew<vtkOpenGLBufferObject> FaceCellBuffer;
-  vtkNew<vtkTextureObject> FaceCellTexture;
   vtkNew<vtkOpenGLBufferObject> TransferScalarBuffer;
   vtkNew<vtkTextureObject> TransferScalarTexture;
   vtkNew<vtkOpenGLBufferObject> TransferValueBuffer;
@@ -1016,92 +1017,183 @@ bool vtkPTVolumeMapper::DrawClassic(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
-// The exact method, per frame: the back faces of every cell in visibility
-// order. Every pixel ray through a cell leaves it through one back face,
-// whether the eye is outside the cell or inside it (then all four faces are
-// back faces), so drawing them gives each covered pixel exactly one fragment
-// per cell, which integrates the cell's whole segment.
-void vtkPTVolumeMapper::SelectBackFaces(vtkRenderer* ren)
+// The exact method, per frame: what each cell rasterizes, in visibility order.
+// Its fragments find their cell's segment from their own pixel ray
+// (glsl/ptExactFS.glsl), so a cell needs one fragment on every pixel whose
+// centre its projection contains, and no more than one.
+// - A cell wholly in front of the near plane draws its covering polygon
+//   (pt::CoveringPolygon): the hull of its projected vertices grown by
+//   CoverageMargin pixels, so that the rasterizer's vertex snapping cannot
+//   take a pixel centre that lies in the projection away from it.
+// - A cell reaching across the near plane (the eye inside it or near it),
+//   or projecting far outside the window, draws its back faces, which
+//   OpenGL clips in homogeneous coordinates: every ray through the cell
+//   leaves it through one back face, whether the eye is outside the cell or
+//   inside it (then all four faces are back faces).
+// Each vertex is 5 floats: clip coordinates and the cell's index.
+namespace
+{
+constexpr double CoverageMargin = 1.0 / 32.0; // pixels; snapping moves vertices 1/512
+constexpr double CoverageGuardBand = 64.0;    // |NDC| beyond which a cell draws its back faces
+constexpr int ExactVertexFloats = 5;
+}
+
+void vtkPTVolumeMapper::SelectExactPrimitives(vtkRenderer* ren)
 {
   Internals& impl = *this->Impl;
   const vtkIdType numTets = impl.Tetrahedra->GetNumberOfCells();
+  const vtkIdType numPoints = impl.Tetrahedra->GetNumberOfPoints();
   const pt::ViewTransform view = CameraView(ren);
   const double* eye = view.GetEye();
-  impl.FaceIndices.resize(static_cast<std::size_t>(numTets) * 12);
-  impl.FaceCells.resize(static_cast<std::size_t>(numTets) * 4);
-  const vtkIdType* order = impl.OrderPtr;
-  const vtkIdType numPoints = impl.Tetrahedra->GetNumberOfPoints();
+  const double* worldToClip = view.GetWorldToClip();
+  int width, height, x0, y0;
+  ren->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+
+  // Per point: clip coordinates, pixel position, frustum outcode, and
+  // whether it may take part in a covering polygon.
   impl.Outcode.resize(static_cast<std::size_t>(numPoints));
+  impl.Clip.resize(4 * static_cast<std::size_t>(numPoints));
+  impl.Pixel.resize(2 * static_cast<std::size_t>(numPoints));
+  impl.Coverable.resize(static_cast<std::size_t>(numPoints));
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      impl.Outcode[i] = view.Outcode(&impl.World[3 * i]);
+      const double* p = &impl.World[3 * i];
+      double* c = &impl.Clip[4 * i];
+      for (int r = 0; r < 4; ++r)
+      {
+        const double* row = worldToClip + 4 * r;
+        c[r] = row[0] * p[0] + row[1] * p[1] + row[2] * p[2] + row[3];
+      }
+      impl.Outcode[i] = view.Outcode(p);
+      const bool inFront = c[3] > 0.0 && c[2] >= -c[3];
+      const double x = inFront ? c[0] / c[3] : 0.0;
+      const double y = inFront ? c[1] / c[3] : 0.0;
+      impl.Coverable[i] = inFront && std::abs(x) <= CoverageGuardBand &&
+        std::abs(y) <= CoverageGuardBand;
+      impl.Pixel[2 * i] = 0.5 * (x + 1.0) * width;
+      impl.Pixel[2 * i + 1] = 0.5 * (y + 1.0) * height;
     }
   });
-  std::atomic<vtkIdType> faces(0), degenerate(0), transparent(0), outside(0);
-  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType localFaces = 0, localDegenerate = 0, localTransparent = 0, localOutside = 0;
-    double world[4][3];
-    for (vtkIdType slot = begin; slot < end; ++slot)
+
+  // The primitives of the cell in slot `slot`: the number of vertices, and
+  // the vertices themselves when out is given. Counted once, then written
+  // at each slot's offset, so that the output stays in visibility order.
+  enum Skip : int
+  {
+    DRAWN = 0,
+    TRANSPARENT_CELL,
+    OUTSIDE_VIEW,
+    FLAT_CELL
+  };
+  auto cellPrimitives = [&](vtkIdType slot, float* out, int& skip) -> int {
+    const vtkIdType cell = impl.OrderPtr[slot];
+    const vtkIdType* pts = &impl.TetPoints[4 * cell];
+    skip = DRAWN;
+    if (!impl.CellVisible[cell])
     {
-      const vtkIdType cell = order[slot];
-      const vtkIdType* pts = &impl.TetPoints[4 * cell];
-      std::uint32_t* idx = &impl.FaceIndices[12 * static_cast<std::size_t>(slot)];
-      float* faceCell = &impl.FaceCells[4 * static_cast<std::size_t>(slot)];
-      if (!impl.CellVisible[cell])
+      skip = TRANSPARENT_CELL;
+      return 0;
+    }
+    if (impl.Outcode[pts[0]] & impl.Outcode[pts[1]] & impl.Outcode[pts[2]] & impl.Outcode[pts[3]])
+    {
+      skip = OUTSIDE_VIEW;
+      return 0;
+    }
+    double world[4][3];
+    for (int v = 0; v < 4; ++v)
+    {
+      std::copy(&impl.World[3 * pts[v]], &impl.World[3 * pts[v]] + 3, world[v]);
+    }
+    const pt::TetraClassification cls = pt::ClassifyTetrahedron(world, eye);
+    if (cls.NumberOfPlus + cls.NumberOfMinus + cls.NumberOfZero == 0)
+    {
+      skip = FLAT_CELL;
+      return 0;
+    }
+    const float cellIndex = static_cast<float>(cell);
+    auto emit = [&](int n, const double* clip) {
+      if (out)
       {
-        std::fill(faceCell, faceCell + 4, -1.0f);
-        ++localTransparent;
-        continue;
+        float* o = out + ExactVertexFloats * n;
+        for (int k = 0; k < 4; ++k)
+        {
+          o[k] = static_cast<float>(clip[k]);
+        }
+        o[4] = cellIndex;
       }
-      if (impl.Outcode[pts[0]] & impl.Outcode[pts[1]] & impl.Outcode[pts[2]] &
-        impl.Outcode[pts[3]])
-      {
-        std::fill(faceCell, faceCell + 4, -1.0f);
-        ++localOutside;
-        continue;
-      }
+    };
+    if (impl.Coverable[pts[0]] && impl.Coverable[pts[1]] && impl.Coverable[pts[2]] &&
+      impl.Coverable[pts[3]])
+    {
+      double pixels[4][2], polygon[4][2];
       for (int v = 0; v < 4; ++v)
       {
-        for (int k = 0; k < 3; ++k)
-        {
-          world[v][k] = impl.World[3 * pts[v] + k];
-        }
+        pixels[v][0] = impl.Pixel[2 * pts[v]];
+        pixels[v][1] = impl.Pixel[2 * pts[v] + 1];
       }
-      const pt::TetraClassification cls = pt::ClassifyTetrahedron(world, eye);
-      const bool flat = cls.NumberOfPlus + cls.NumberOfMinus + cls.NumberOfZero == 0;
-      localDegenerate += flat;
-      for (int f = 0; f < 4; ++f)
+      const int n = pt::CoveringPolygon(pixels, CoverageMargin, polygon);
+      if (out)
       {
-        const bool back = !flat && cls.Face[f] < 0;
+        static const int fan[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
+        for (int t = 0; t < n - 2; ++t)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            const double* q = polygon[fan[t][k]];
+            const double clip[4] = { 2.0 * q[0] / width - 1.0, 2.0 * q[1] / height - 1.0, 0.0, 1.0 };
+            emit(3 * t + k, clip);
+          }
+        }
+      }
+      return 3 * (n - 2);
+    }
+    int count = 0;
+    for (int f = 0; f < 4; ++f)
+    {
+      if (cls.Face[f] < 0)
+      {
         for (int k = 0; k < 3; ++k)
         {
-          idx[3 * f + k] = back ? static_cast<std::uint32_t>(pts[pt::TetraFaceVertices[f][k]]) : 0;
+          emit(count++, &impl.Clip[4 * pts[pt::TetraFaceVertices[f][k]]]);
         }
-        faceCell[f] = back ? static_cast<float>(cell) : -1.0f;
-        localFaces += back;
       }
     }
-    faces += localFaces;
-    degenerate += localDegenerate;
-    transparent += localTransparent;
-    outside += localOutside;
-  });
-  // Compact, in order.
-  std::size_t kept = 0;
-  const std::size_t slots = impl.FaceCells.size();
-  for (std::size_t f = 0; f < slots; ++f)
-  {
-    if (impl.FaceCells[f] >= 0.0f)
+    return count;
+  };
+
+  impl.ExactOffsets.resize(static_cast<std::size_t>(numTets) + 1);
+  std::atomic<vtkIdType> degenerate(0), transparent(0), outside(0);
+  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType counts[4] = { 0, 0, 0, 0 };
+    for (vtkIdType slot = begin; slot < end; ++slot)
     {
-      impl.FaceCells[kept] = impl.FaceCells[f];
-      std::copy(&impl.FaceIndices[3 * f], &impl.FaceIndices[3 * f] + 3, &impl.FaceIndices[3 * kept]);
-      ++kept;
+      int skip;
+      impl.ExactOffsets[slot + 1] = static_cast<std::size_t>(cellPrimitives(slot, nullptr, skip));
+      ++counts[skip];
     }
+    transparent += counts[TRANSPARENT_CELL];
+    outside += counts[OUTSIDE_VIEW];
+    degenerate += counts[FLAT_CELL];
+  });
+  impl.ExactOffsets[0] = 0;
+  for (vtkIdType slot = 0; slot < numTets; ++slot)
+  {
+    impl.ExactOffsets[slot + 1] += impl.ExactOffsets[slot];
   }
-  impl.FaceCells.resize(kept);
-  impl.FaceIndices.resize(3 * kept);
-  this->NumberOfTrianglesDrawn = faces;
+  const std::size_t vertices = impl.ExactOffsets[numTets];
+  impl.ExactVertices.resize(ExactVertexFloats * vertices);
+  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      if (impl.ExactOffsets[slot + 1] > impl.ExactOffsets[slot])
+      {
+        int skip;
+        cellPrimitives(slot, &impl.ExactVertices[ExactVertexFloats * impl.ExactOffsets[slot]], skip);
+      }
+    }
+  });
+  this->NumberOfTrianglesDrawn = static_cast<vtkIdType>(vertices / 3);
   this->NumberOfDegenerateCells = degenerate;
   this->NumberOfCellsBehindEye = 0;
   this->NumberOfTransparentCells = transparent;
@@ -1118,9 +1210,9 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
   vtkOpenGLState* ostate = renWin->GetState();
   ostate->vtkglDisable(GL_DEPTH_TEST);
 
-  // Mesh data, once per mesh and model matrix: points relative to the mesh
-  // centre (single precision stays accurate for thin cells), and per cell
-  // its planes and scalar gradient.
+  // Mesh data, once per mesh and model matrix: per cell its centroid
+  // relative to the mesh centre, and its planes and scalar gradient relative
+  // to the centroid (single precision stays accurate for thin cells).
   if (impl.ExactGeometryBuiltFrom != impl.WorldBuiltFrom || !impl.ExactUploaded)
   {
     const vtkIdType numPoints = impl.Tetrahedra->GetNumberOfPoints();
@@ -1139,52 +1231,77 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
     {
       impl.Center[k] = numPoints > 0 ? 0.5 * (lo[k] + hi[k]) : 0.0;
     }
-    impl.RelativePoints.resize(3 * static_cast<std::size_t>(numPoints));
-    for (vtkIdType i = 0; i < 3 * numPoints; ++i)
-    {
-      impl.RelativePoints[i] = static_cast<float>(impl.World[i] - impl.Center[i % 3]);
-    }
-    impl.CellData.assign(20 * static_cast<std::size_t>(numTets), 0.0f);
+    impl.CellData.assign(24 * static_cast<std::size_t>(numTets), 0.0f);
     vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
       double p[4][3], sv[4];
       for (vtkIdType c = begin; c < end; ++c)
       {
+        // The cell's centroid (rounded to float, as the shader sees it) is
+        // the origin of its planes and gradient: the shader's distances to
+        // the planes are then small numbers with all their digits.
         const vtkIdType* pts = &impl.TetPoints[4 * c];
+        float centroid[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          double sum = 0.0;
+          for (int v = 0; v < 4; ++v)
+          {
+            sum += impl.World[3 * pts[v] + k];
+          }
+          centroid[k] = static_cast<float>(0.25 * sum - impl.Center[k]);
+        }
         for (int v = 0; v < 4; ++v)
         {
           for (int k = 0; k < 3; ++k)
           {
-            p[v][k] = impl.World[3 * pts[v] + k] - impl.Center[k];
+            p[v][k] = impl.World[3 * pts[v] + k] - impl.Center[k] - centroid[k];
           }
           sv[v] = impl.Scalars[pts[v]];
         }
         pt::TetraGeometry g;
         if (pt::ComputeTetraGeometry(p, sv, g))
         {
-          float* out = &impl.CellData[20 * static_cast<std::size_t>(c)];
+          float* out = &impl.CellData[24 * static_cast<std::size_t>(c)];
           std::copy(&g.Planes[0][0], &g.Planes[0][0] + 16, out);
           std::copy(g.Gradient, g.Gradient + 4, out + 16);
+          std::copy(centroid, centroid + 3, out + 20);
         }
       }
     });
-    impl.ExactPoints->Upload(impl.RelativePoints, vtkOpenGLBufferObject::ArrayBuffer);
     impl.CellDataBuffer->Upload(impl.CellData, vtkOpenGLBufferObject::TextureBuffer);
     impl.CellDataTexture->SetContext(renWin);
     impl.CellDataTexture->CreateTextureBuffer(
-      static_cast<unsigned int>(5 * numTets), 4, VTK_FLOAT, impl.CellDataBuffer);
+      static_cast<unsigned int>(6 * numTets), 4, VTK_FLOAT, impl.CellDataBuffer);
     impl.ExactGeometryBuiltFrom = impl.WorldBuiltFrom;
-    impl.ExactAttributesBoundFor = nullptr;
     impl.ExactUploaded = true;
   }
 
   // The transfer function's control points: the union of the colour and
   // opacity points, with both functions evaluated there, so that it is
-  // exactly piecewise linear between consecutive points.
+  // exactly piecewise linear between consecutive points. Under VTK's
+  // opacity model an opacity of 1 is infinite extinction: opacities are
+  // clamped to MaximumOpacity (as the reference does), with a control point
+  // added where the opacity crosses that level, so that the clamped
+  // function stays linear between points.
   if (impl.ExactTransferBuiltFrom != impl.ColorsBuiltFrom)
   {
     const pt::TransferFunction& tf = impl.Transfer;
+    const double upper = tf.GetOpacityModel() == pt::OpacityModel::Vtk
+      ? pt::TransferFunction::MaximumOpacity
+      : 1.0;
     std::vector<double> nodes = tf.GetColorScalars();
-    nodes.insert(nodes.end(), tf.GetOpacityScalars().begin(), tf.GetOpacityScalars().end());
+    const std::vector<double>& opacityNodes = tf.GetOpacityScalars();
+    nodes.insert(nodes.end(), opacityNodes.begin(), opacityNodes.end());
+    for (std::size_t i = 0; i + 1 < opacityNodes.size(); ++i)
+    {
+      const double a0 = tf.Opacity(opacityNodes[i]);
+      const double a1 = tf.Opacity(opacityNodes[i + 1]);
+      if ((a0 - upper) * (a1 - upper) < 0.0)
+      {
+        nodes.push_back(
+          opacityNodes[i] + (opacityNodes[i + 1] - opacityNodes[i]) * (upper - a0) / (a1 - a0));
+      }
+    }
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     impl.TransferScalars.clear();
@@ -1197,7 +1314,7 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
       impl.TransferValues.push_back(static_cast<float>(rgb[0]));
       impl.TransferValues.push_back(static_cast<float>(rgb[1]));
       impl.TransferValues.push_back(static_cast<float>(rgb[2]));
-      impl.TransferValues.push_back(static_cast<float>(tf.Opacity(x)));
+      impl.TransferValues.push_back(static_cast<float>(std::min(tf.Opacity(x), upper)));
     }
     impl.TransferScalarBuffer->Upload(impl.TransferScalars, vtkOpenGLBufferObject::TextureBuffer);
     impl.TransferScalarTexture->SetContext(renWin);
@@ -1209,7 +1326,7 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
       VTK_FLOAT, impl.TransferValueBuffer);
     impl.ExactTransferBuiltFrom = impl.ColorsBuiltFrom;
   }
-  if (impl.FaceCells.empty())
+  if (impl.ExactVertices.empty())
   {
     return true;
   }
@@ -1223,20 +1340,19 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
     vtkErrorMacro("Could not compile the exact method's shaders.");
     return false;
   }
+  impl.ExactVertexBuffer->Upload(impl.ExactVertices, vtkOpenGLBufferObject::ArrayBuffer);
   impl.ExactVAO->Bind();
   if (impl.ExactAttributesBoundFor != program)
   {
     impl.ExactVAO->ReleaseGraphicsResources();
     impl.ExactVAO->Bind();
+    const int stride = ExactVertexFloats * sizeof(float);
     impl.ExactVAO->AddAttributeArray(
-      program, impl.ExactPoints, "position", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+      program, impl.ExactVertexBuffer, "clipPosition", 0, stride, VTK_FLOAT, 4, false);
+    impl.ExactVAO->AddAttributeArray(
+      program, impl.ExactVertexBuffer, "cellIndex", 4 * sizeof(float), stride, VTK_FLOAT, 1, false);
     impl.ExactAttributesBoundFor = program;
   }
-  impl.ExactIndices->Upload(impl.FaceIndices, vtkOpenGLBufferObject::ElementArrayBuffer);
-  impl.FaceCellBuffer->Upload(impl.FaceCells, vtkOpenGLBufferObject::TextureBuffer);
-  impl.FaceCellTexture->SetContext(renWin);
-  impl.FaceCellTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(impl.FaceCells.size()), 1, VTK_FLOAT, impl.FaceCellBuffer);
 
   // Camera, relative to the mesh centre.
   const pt::ViewTransform view = CameraView(ren);
@@ -1245,10 +1361,8 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
   double worldToClip[16], clipToWorld[16];
   vtkMatrix4x4::Multiply4x4(view.GetWorldToClip(), shift, worldToClip);
   vtkMatrix4x4::Invert(worldToClip, clipToWorld);
-  float worldToClipGL[16], clipToWorldGL[16];
-  ToColumnMajor(worldToClip, worldToClipGL);
+  float clipToWorldGL[16];
   ToColumnMajor(clipToWorld, clipToWorldGL);
-  program->SetUniformMatrix4x4("worldToClip", worldToClipGL);
   program->SetUniformMatrix4x4("clipToWorld", clipToWorldGL);
 
   vtkCamera* cam = ren->GetActiveCamera();
@@ -1256,6 +1370,42 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
   cam->GetPosition(position);
   cam->GetDirectionOfProjection(dop);
   cam->GetClippingRange(range);
+  // Each fragment's own ray, as a matrix applied to (NDC x, NDC y, 1): the
+  // near-plane point unprojects to h = x C0 + y C1 + (C3 - C2) (C: columns
+  // of clipToWorld). Under perspective the direction from the eye,
+  // h.xyz - eye h.w, is linear in (x, y, 1); under parallel projection the
+  // ray's origin h.xyz / h.w is (h.w is constant). Computed in double.
+  {
+    const bool parallel = cam->GetParallelProjection() != 0;
+    const double eyeRel[3] = { position[0] - impl.Center[0], position[1] - impl.Center[1],
+      position[2] - impl.Center[2] };
+    double column[3][4];
+    for (int r = 0; r < 4; ++r)
+    {
+      column[0][r] = clipToWorld[4 * r + 0];
+      column[1][r] = clipToWorld[4 * r + 1];
+      column[2][r] = clipToWorld[4 * r + 3] - clipToWorld[4 * r + 2];
+    }
+    double ray[3][3];
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ray[c][k] = parallel ? column[c][k] / column[2][3] : column[c][k] - eyeRel[k] * column[c][3];
+      }
+    }
+    // The direction must point away from the eye (h.w's sign is the inverse's choice).
+    const double sign = (!parallel && vtkMath::Dot(ray[2], dop) < 0.0) ? -1.0 : 1.0;
+    float rayGL[9];
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        rayGL[3 * c + k] = static_cast<float>(sign * ray[c][k]);
+      }
+    }
+    program->SetUniformMatrix3x3("pixelRay", rayGL);
+  }
   const float eyeRelative[3] = { static_cast<float>(position[0] - impl.Center[0]),
     static_cast<float>(position[1] - impl.Center[1]),
     static_cast<float>(position[2] - impl.Center[2]) };
@@ -1277,8 +1427,6 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
 
   impl.CellDataTexture->Activate();
   program->SetUniformi("tetData", impl.CellDataTexture->GetTextureUnit());
-  impl.FaceCellTexture->Activate();
-  program->SetUniformi("primitiveCell", impl.FaceCellTexture->GetTextureUnit());
   impl.TransferScalarTexture->Activate();
   program->SetUniformi("tfScalars", impl.TransferScalarTexture->GetTextureUnit());
   impl.TransferValueTexture->Activate();
@@ -1291,16 +1439,12 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
     program->SetUniformi("abufferWidth", impl.BufferSize[0]);
     glUniform1ui(program->FindUniform("abufferCapacity"), static_cast<GLuint>(impl.ABufferCapacity));
   }
-  impl.ExactIndices->Bind();
-  glDrawElements(
-    GL_TRIANGLES, static_cast<GLsizei>(impl.FaceIndices.size()), GL_UNSIGNED_INT, nullptr);
-  impl.ExactIndices->Release();
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impl.ExactVertices.size() / ExactVertexFloats));
   impl.ExactVAO->Release();
 
   impl.SceneDepth->Deactivate();
   impl.TransferValueTexture->Deactivate();
   impl.TransferScalarTexture->Deactivate();
-  impl.FaceCellTexture->Deactivate();
   impl.CellDataTexture->Deactivate();
   return true;
 }
@@ -1480,7 +1624,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   stage->StartTimer();
   if (this->Method == EXACT)
   {
-    this->SelectBackFaces(ren);
+    this->SelectExactPrimitives(ren);
   }
   else
   {
@@ -1508,12 +1652,9 @@ void vtkPTVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.AttributesBoundFor = nullptr;
   impl.ExactVAO->ReleaseGraphicsResources();
   impl.ExactAttributesBoundFor = nullptr;
-  impl.ExactPoints->ReleaseGraphicsResources();
-  impl.ExactIndices->ReleaseGraphicsResources();
+  impl.ExactVertexBuffer->ReleaseGraphicsResources();
   impl.CellDataBuffer->ReleaseGraphicsResources();
   impl.CellDataTexture->ReleaseGraphicsResources(window);
-  impl.FaceCellBuffer->ReleaseGraphicsResources();
-  impl.FaceCellTexture->ReleaseGraphicsResources(window);
   impl.TransferScalarBuffer->ReleaseGraphicsResources();
   impl.TransferScalarTexture->ReleaseGraphicsResources(window);
   impl.TransferValueBuffer->ReleaseGraphicsResources();

@@ -67,7 +67,11 @@ public:
    * EXACT: every fragment of a cell's projection integrates its own pixel
    * ray through that cell exactly (entry and exit from the cell's planes,
    * the segment split at the transfer function's control points, clipped to
-   * the near plane and to opaque geometry), in float all the way.
+   * the near plane and to opaque geometry), in float all the way. A cell
+   * draws its projection grown by 1/32 pixel (pt::CoveringPolygon), so
+   * that the rasterizer's vertex snapping cannot take from it a pixel whose
+   * centre it covers (thin cells seen face on); a cell reaching across the
+   * near plane draws its back faces instead.
    */
   enum Methods
   {
@@ -252,7 +256,7 @@ protected:
   void UpdateWorldPoints(vtkVolume* vol);
   bool SortCells(vtkRenderer* ren, vtkVolume* vol);
   void ProjectTetrahedra(vtkRenderer* ren);
-  void SelectBackFaces(vtkRenderer* ren);
+  void SelectExactPrimitives(vtkRenderer* ren);
   bool DrawTriangles(vtkRenderer* ren);
   bool DrawClassic(vtkRenderer* ren);
   bool DrawExact(vtkRenderer* ren);

@@ -2,21 +2,21 @@
 // The `exact` method: each fragment integrates its own pixel ray through its
 // own tetrahedron, exactly, for piecewise-linear transfer functions.
 //
-// The fragment lies where the ray leaves the cell (a back face). Walking from
-// there towards the eye, the ray enters the cell at the nearest plane it
-// crosses outwards, or at the near clipping plane; it ends behind at the back
-// face or at the opaque surface drawn before, whichever is nearer. The
-// scalar is linear along the segment; the segment is split at the transfer
-// function's control points; on each piece colour and opacity are linear in
-// the scalar, the optical depth D(x) has a closed form for both opacity
-// models, and the emission integral reduces by parts to
+// The fragment's ray comes from its pixel centre alone (not from where the
+// primitive drawn lies), so any primitive covering the pixel serves: the
+// ray enters the cell at the last plane it crosses inwards (or at the near
+// clipping plane) and leaves it at the first plane it crosses outwards (or
+// at the opaque surface drawn before); a ray that misses the cell is
+// discarded. The scalar is linear along the segment; the segment is split
+// at the transfer function's control points; on each piece colour and
+// opacity are linear in the scalar, the optical depth D(x) has a closed
+// form for both opacity models, and the emission integral reduces by parts to
 //   E = c0 - c1 exp(-D(h)) + (c1 - c0)/h * integral_0^h exp(-D(x)) dx,
 // whose smooth integrand is integrated by Gauss-Legendre quadrature on
 // sub-intervals of optical depth at most 1.
-in vec3 vPosition;
+flat in int vCell;
 
-uniform samplerBuffer tetData;     // 5 texels per cell: 4 planes, gradient
-uniform samplerBuffer primitiveCell; // drawn triangle -> cell (a float, exact below 2^24)
+uniform samplerBuffer tetData;     // 6 texels per cell: 4 planes, gradient, centroid
 uniform samplerBuffer tfScalars;   // control points (union of colour and opacity)
 uniform samplerBuffer tfValues;    // r, g, b, opacity at each control point
 uniform int tfCount;
@@ -25,8 +25,9 @@ uniform int opacityModel;          // 0: tau = -ln(1 - a)/d, 1: tau = a/d
 uniform float maximumOpacity;
 uniform sampler2D sceneDepth;      // opaque geometry's depth, window sized
 uniform mat4 clipToWorld;
+uniform mat3 pixelRay;             // (NDC x, y, 1) -> direction (perspective) or origin (parallel)
 uniform vec4 viewport;             // x, y, width, height of the renderer
-uniform vec3 eye;                  // eye (perspective), relative to the mesh centre
+uniform vec3 eye;                  // camera position, relative to the mesh centre
 uniform vec3 viewDirection;        // direction of projection, unit
 uniform int parallelProjection;
 uniform float nearDistance;        // near clipping distance along viewDirection
@@ -69,9 +70,9 @@ float Extinction(float a)
 float OpticalDepth(float x, float h, float a0, float a1, float tau0, float tau1)
 {
   float t = x / h;
-  if (opacityModel == 1 || max(a0, a1) > maximumOpacity)
+  if (opacityModel == 1)
   {
-    // tau linear in x (exact for linear-tau).
+    // tau linear in x.
     return x * (tau0 + 0.5 * t * (tau1 - tau0));
   }
   // tau = -ln(u)/d with u = 1 - a linear in x, u0 = 1 - a0:
@@ -191,70 +192,58 @@ int UpperBound(float s)
 
 void main()
 {
-  int cell = int(texelFetch(primitiveCell, gl_PrimitiveID).r + 0.5);
-  vec3 p0 = vPosition;
-  // Unit direction from the fragment back towards the viewer.
-  vec3 dir = (parallelProjection != 0) ? -viewDirection : normalize(eye - p0);
+  int cell = vCell;
+  vec2 ndcXY = 2.0 * gl_FragCoord.xy / viewport.zw - 1.0;
+  vec3 ray = pixelRay * vec3(ndcXY, 1.0);
+  vec3 dir = (parallelProjection != 0) ? viewDirection : normalize(ray);
+  vec3 origin = (parallelProjection != 0) ? ray : eye;
+  // Positions are taken relative to the cell's centroid c, which its planes
+  // and gradient are relative to, and distances along the ray from the
+  // ray's point o nearest c: all small numbers that keep thin cells' digits.
+  vec3 c = texelFetch(tetData, 6 * cell + 5).xyz;
+  vec3 q = origin - c;
+  vec3 o = q - dot(q, dir) * dir; // o - c
 
-  // Entry: the nearest plane the backward ray leaves the cell through.
-  // The fragment normally lies on the back face (inside every plane up to
-  // rounding). On a face seen almost edge on, the rasterizer's vertex
-  // snapping can hand a pixel whose ray misses that face to it, and the
-  // interpolated position then lies well outside the cell: then the
-  // segment's back end comes from the planes too (tLow), and the fragment is
-  // dropped when the ray misses the cell.
-  float tFront = 3.0e38;
-  float tLow = 0.0;
-  float outside = 0.0;
-  vec4 planes[4];
+  // Inside the cell every plane's signed distance is negative.
+  float tEnter = -3.0e38;
+  float tExit = 3.0e38;
   for (int k = 0; k < 4; ++k)
   {
-    planes[k] = texelFetch(tetData, 5 * cell + k);
-    outside = max(outside, dot(planes[k].xyz, p0) + planes[k].w);
-  }
-  bool extrapolated = outside > 1e-4 * max(1.0, length(p0 - eye));
-  for (int k = 0; k < 4; ++k)
-  {
-    float nd = dot(planes[k].xyz, dir);
-    float dist = dot(planes[k].xyz, p0) + planes[k].w;
-    if (nd > 1e-20)
+    vec4 plane = texelFetch(tetData, 6 * cell + k);
+    float nd = dot(plane.xyz, dir);
+    float dist = dot(plane.xyz, o) + plane.w;
+    if (nd > 0.0)
     {
-      tFront = min(tFront, max(0.0, -dist / nd));
+      tExit = min(tExit, -dist / nd);
     }
-    else if (extrapolated && nd < -1e-20)
+    else if (nd < 0.0)
     {
-      tLow = max(tLow, -dist / nd);
+      tEnter = max(tEnter, -dist / nd);
+    }
+    else if (dist > 0.0)
+    {
+      discard; // parallel to a face, outside it
     }
   }
-  // ... or the near clipping plane.
-  float depth0 = dot(viewDirection, p0 - eye);
-  float dn = -dot(viewDirection, dir);
-  if (dn > 0.0)
-  {
-    tFront = min(tFront, max(0.0, (depth0 - nearDistance) / dn));
-  }
-
-  // Exit: the back face, or an opaque surface in front of it.
-  float tBack = tLow;
-  vec2 pixel = gl_FragCoord.xy;
-  float opaque = texelFetch(sceneDepth, ivec2(pixel), 0).r;
+  // Nothing in front of the near clipping plane is seen.
+  vec3 oFromEye = (c - eye) + o;
+  tEnter = max(tEnter, (nearDistance - dot(viewDirection, oFromEye)) / dot(viewDirection, dir));
+  // An opaque surface ends the segment.
+  float opaque = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
   if (opaque < 1.0)
   {
-    vec2 ndcXY = 2.0 * pixel / viewport.zw - 1.0;
     vec4 w = clipToWorld * vec4(ndcXY, 2.0 * opaque - 1.0, 1.0);
-    vec3 surface = w.xyz / w.w;
-    tBack = max(tBack, dot(surface - p0, dir));
+    tExit = min(tExit, dot((w.xyz / w.w - c) - o, dir));
   }
-  if (tBack >= tFront)
+  if (tEnter >= tExit)
   {
     discard;
   }
 
-  vec4 gradient = texelFetch(tetData, 5 * cell + 4);
-  float sFront = dot(gradient.xyz, p0 + tFront * dir) + gradient.w;
-  float sBack = dot(gradient.xyz, p0 + tBack * dir) + gradient.w;
-  float length = tFront - tBack;
-
+  vec4 gradient = texelFetch(tetData, 6 * cell + 4);
+  float sFront = dot(gradient.xyz, o + tEnter * dir) + gradient.w;
+  float sBack = dot(gradient.xyz, o + tExit * dir) + gradient.w;
+  float length = tExit - tEnter;
   // Walk the pieces from front to back.
   vec3 C = vec3(0.0);
   float T = 1.0;
@@ -306,5 +295,6 @@ void main()
     aA = aB;
     next += increasing ? 1 : -1;
   }
-  PT_OUTPUT(vec4(C, 1.0 - T), gl_FragCoord.z);
+  // The A-buffer sorts a pixel's segments by where they end: cells do not overlap.
+  PT_OUTPUT(vec4(C, 1.0 - T), dot(viewDirection, oFromEye + tExit * dir));
 }

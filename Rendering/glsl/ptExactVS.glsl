@@ -1,15 +1,15 @@
 //VTK::System::Dec
-// The `exact` method draws each tetrahedron's back faces: every pixel ray
-// that crosses a cell leaves it through exactly one back face, from an eye
-// outside the cell or inside it. Positions are world coordinates relative to
-// the mesh centre; OpenGL clips them in homogeneous coordinates, so cells
-// reaching behind the eye or across the near plane are drawn where visible.
-in vec3 position;
-uniform mat4 worldToClip;
-out vec3 vPosition;
+// The `exact` method's primitives come in clip coordinates, made per frame
+// on the CPU (vtkPTVolumeMapper::SelectExactPrimitives): a cell's covering
+// polygon in front of the near plane, its back faces where it reaches
+// across the near plane (OpenGL clips those in homogeneous coordinates).
+// Each vertex carries its cell; the fragments need nothing else.
+in vec4 clipPosition;
+in float cellIndex; // exact below 2^24
+flat out int vCell;
 
 void main()
 {
-  vPosition = position;
-  gl_Position = worldToClip * vec4(position, 1.0);
+  vCell = int(cellIndex + 0.5);
+  gl_Position = clipPosition;
 }

@@ -11,19 +11,15 @@ set(pt_accuracy_env
 foreach (scene IN ITEMS
     builtin           # the built-in scene (vtkPTBuiltInScene)
     builtin_dense     # the same, unit distance / 10: ten times the extinction
+    builtin_opacity_one # a transfer function reaching opacity 1 (infinite extinction, clamped)
     builtin_inside    # the camera inside the mesh
     builtin_wide      # 60-degree perspective close up
     boundary_layer    # a layer of cells 1/1000 of the domain thick, the scalar varying across it
     opaque_sphere     # an opaque vtkSphereSource actor inside the built-in scene
+    bluntfin          # PT_DATA_DIR/bluntfin_tets_merged.vtu, Density
     comb              # PT_DATA_DIR/comb_tets_merged.vtu, Density
     spx               # PT_DATA_DIR/spx.vtk, scalars
     fertility)        # PT_DATA_DIR/fertility_ftetwild.vtu, heat
-  # Not registered yet: bluntfin (PT_DATA_DIR/bluntfin_tets_merged.vtu,
-  # Density), which TestAccuracy.py knows. Its exact image reaches 91 dB but
-  # one pixel is off by exactly 2/255: a sliver face seen almost edge on is
-  # handed that pixel's neighbour by the rasterizer, so the pixel misses the
-  # cell's fragment. It stays out until the exact method handles it (the
-  # issue stays open); run `TestAccuracy.py bluntfin` to see it.
   add_test(NAME Accuracy_${scene}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAccuracy.py"
       --output-dir "${PT_TEST_OUTPUT_DIR}/Accuracy"

@@ -26,7 +26,8 @@ x 10 of each method, is written to DIR/SCENE/ for inspection; one line
 "ACCURACY {json}" per scene summarizes the numbers.
 
 Scenes: builtin, builtin_dense (unit distance / 10: ten times the
-extinction, the transfer function's shape unchanged), builtin_inside (camera
+extinction, the transfer function's shape unchanged), builtin_opacity_one
+(a transfer function that reaches opacity 1 and holds it), builtin_inside (camera
 inside the mesh), builtin_wide (60-degree perspective close up),
 boundary_layer (a box with one layer of cells 1/1000 of the domain thick,
 the scalar varying across it), opaque_sphere (a vtkSphereSource actor in the
@@ -196,6 +197,20 @@ def scene_builtin_dense(args):
     d = scene.prop.GetScalarOpacityUnitDistance()
     scene.prop.SetScalarOpacityUnitDistance(d / 10.0)
     scene.notes.append("unit distance %g -> %g (10x the extinction)" % (d, d / 10.0))
+    return scene
+
+
+def scene_builtin_opacity_one(args):
+    # Opacity 1 reached between control points and held: infinite extinction
+    # under VTK's model, which the reference clamps at 1 - 1e-6 (splitting
+    # the segment where the opacity crosses that level); the exact method
+    # must do the same, not treat the extinction as linear there.
+    scene = builtin_scene("builtin_opacity_one")
+    f = scene.prop.GetScalarOpacity()
+    f.RemoveAllPoints()
+    for s, a in [(0.0, 0.0), (0.02, 0.0), (0.08, 0.1), (0.3, 0.6), (0.6, 1.0), (1.0, 1.0)]:
+        f.AddPoint(s, a)
+    scene.notes.append("opacity 0.6 at 0.3 to 1 at 0.6 and above")
     return scene
 
 
@@ -377,6 +392,7 @@ def scene_fertility(args):
 SCENES = {
     "builtin": scene_builtin,
     "builtin_dense": scene_builtin_dense,
+    "builtin_opacity_one": scene_builtin_opacity_one,
     "builtin_inside": scene_builtin_inside,
     "builtin_wide": scene_builtin_wide,
     "boundary_layer": scene_boundary_layer,
