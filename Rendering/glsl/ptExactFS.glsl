@@ -131,47 +131,9 @@ void IntegratePiece(float h, vec3 c0, vec3 c1, float a0, float a1, inout vec3 C,
   T *= Th;
 }
 
-// Piecewise-linear transfer function at s (clamped at the ends).
-void Evaluate(float s, out vec3 c, out float a)
-{
-  int lo = 0;
-  int hi = tfCount - 1;
-  if (s <= texelFetch(tfScalars, 0).r)
-  {
-    vec4 v = texelFetch(tfValues, 0);
-    c = v.rgb;
-    a = v.a;
-    return;
-  }
-  if (s >= texelFetch(tfScalars, hi).r)
-  {
-    vec4 v = texelFetch(tfValues, hi);
-    c = v.rgb;
-    a = v.a;
-    return;
-  }
-  while (hi - lo > 1)
-  {
-    int mid = (lo + hi) / 2;
-    if (texelFetch(tfScalars, mid).r <= s)
-    {
-      lo = mid;
-    }
-    else
-    {
-      hi = mid;
-    }
-  }
-  float s0 = texelFetch(tfScalars, lo).r;
-  float s1 = texelFetch(tfScalars, hi).r;
-  float t = (s1 > s0) ? (s - s0) / (s1 - s0) : 0.0;
-  vec4 v = mix(texelFetch(tfValues, lo), texelFetch(tfValues, hi), t);
-  c = v.rgb;
-  a = v.a;
-}
-
-// First control point index with scalar > s (tfCount if none).
-int UpperBound(float s)
+// The interval of control points holding s: the number of points <= s,
+// minus one (-1 before the first point, tfCount - 1 after the last).
+int Interval(float s)
 {
   int lo = 0;
   int hi = tfCount;
@@ -187,7 +149,24 @@ int UpperBound(float s)
       hi = mid;
     }
   }
-  return lo;
+  return lo - 1;
+}
+
+// The transfer function at s, known to lie in interval k (constant beyond the ends).
+vec4 EvaluateIn(int k, float s)
+{
+  if (k < 0)
+  {
+    return texelFetch(tfValues, 0);
+  }
+  if (k >= tfCount - 1)
+  {
+    return texelFetch(tfValues, tfCount - 1);
+  }
+  float s0 = texelFetch(tfScalars, k).r;
+  float s1 = texelFetch(tfScalars, k + 1).r;
+  float t = (s1 > s0) ? clamp((s - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
+  return mix(texelFetch(tfValues, k), texelFetch(tfValues, k + 1), t);
 }
 
 void main()
@@ -244,16 +223,17 @@ void main()
   float sFront = dot(gradient.xyz, o + tEnter * dir) + gradient.w;
   float sBack = dot(gradient.xyz, o + tExit * dir) + gradient.w;
   float length = tExit - tEnter;
-  // Walk the pieces from front to back.
+  // Walk the pieces from front to back, one search for the first interval;
+  // after that the control points come in order.
   vec3 C = vec3(0.0);
   float T = 1.0;
   float sA = sFront;
-  vec3 cA;
-  float aA;
-  Evaluate(sA, cA, aA);
+  int interval = Interval(sFront);
+  vec4 vA = EvaluateIn(interval, sFront);
   bool increasing = sBack > sFront;
-  int next = increasing ? UpperBound(sFront) : UpperBound(sFront) - 1;
-  // Guard: a control point equal to sFront when decreasing.
+  // The next control point along the segment: the first above sFront, or
+  // the last strictly below it.
+  int next = increasing ? interval + 1 : interval;
   if (!increasing && next >= 0 && texelFetch(tfScalars, next).r >= sFront)
   {
     next -= 1;
@@ -272,27 +252,16 @@ void main()
         atNode = true;
       }
     }
-    vec3 cB;
-    float aB;
-    if (atNode)
-    {
-      vec4 v = texelFetch(tfValues, next);
-      cB = v.rgb;
-      aB = v.a;
-    }
-    else
-    {
-      Evaluate(sB, cB, aB);
-    }
+    // Between control points next - 1 and next (increasing), or next and next + 1.
+    vec4 vB = atNode ? texelFetch(tfValues, next) : EvaluateIn(increasing ? next - 1 : next, sB);
     float h = (abs(ds) > 0.0) ? length * abs((sB - sA) / ds) : length;
-    IntegratePiece(h, cA, cB, aA, aB, C, T);
+    IntegratePiece(h, vA.rgb, vB.rgb, vA.a, vB.a, C, T);
     if (!atNode || T < 1e-7)
     {
       break;
     }
     sA = sB;
-    cA = cB;
-    aA = aB;
+    vA = vB;
     next += increasing ? 1 : -1;
   }
   // The A-buffer sorts a pixel's segments by where they end: cells do not overlap.
