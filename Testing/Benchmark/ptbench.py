@@ -8,13 +8,15 @@ vtkPTMPVOSort and the order-independent A-buffer) and VTK's
 (vtkOpenGLProjectedTetrahedraMapper, vtkUnstructuredGridVolumeZSweepMapper,
 vtkUnstructuredGridVolumeRayCastMapper with its default and its linear
 integrator, vtkResampleToImage 128^3 + vtkSmartVolumeMapper) -- at one image
-size, and measures
+size, every method of a scene and view in turn on the same window of one
+worker process, and measures
   * the first frame with its setup (SetInputData to the end of the first Render),
   * the median, min/max and quartiles of the orbit frames (Azimuth 1 degree per
     frame, so every frame re-sorts), split by stage for our mapper
     (SynchronizeTiming on),
-  * the peak memory of the method (VmHWM of its own worker process, reset
-    per view through /proc/self/clear_refs),
+  * the peak memory of the method (VmHWM of a short worker process of its own,
+    reset through /proc/self/clear_refs once the mesh is loaded; the same figure
+    from the shared worker is kept beside it),
   * the error of the first frame against the exact image of
     vtkPTReferenceRenderer at the same size and camera: RMSE, PSNR (peak 1 on
     8-bit RGB / 255 composited over the background), largest per-pixel error.
@@ -24,8 +26,11 @@ Writes results.csv, results.json, summary.md, charts (PNG) and the scene files
 Caches (prepared meshes as .vtu, reference images and method images as .npy)
 go to --cache-dir, never into the repository.
 
-Modes: quick (default, about 7 minutes on 2 cores), --full (hours), --tiny (the ctest
-smoke test: one small scene, 2 methods, 3 frames, 64x64).
+Modes: quick (default, about 10 minutes on 2 cores), --full (hours), --tiny (the ctest
+smoke test: one small scene, 2 methods, 3 frames, 64x64). --separate-processes runs
+every scene, view and method in a worker and window of its own instead (the old design).
+A worker that dies (VTK's ZSweep aborts on some inputs) or runs past a method's timeout
+costs only that method: the rest go on in a new worker.
 
 Run (the build's Python package on PYTHONPATH, under Xvfb):
   PYTHONPATH=build-bench/lib/python3/site-packages \\
@@ -34,7 +39,7 @@ Run (the build's Python package on PYTHONPATH, under Xvfb):
 
 Without a DISPLAY the script re-runs itself under xvfb-run when it can.
 The target ratios (exact and classic against vtkOpenGLProjectedTetrahedraMapper)
-come from pairs interleaved frame by frame in one process; see README.md.
+come from pairs interleaved frame by frame on one window; see README.md.
 """
 import argparse
 import csv
@@ -149,7 +154,13 @@ def mode_config(args):
                    scaling_methods=["classic-centroid", "exact-centroid", "vtk-pt"],
                    size=256, frames=10, max_orbit_s=8, hardest=2, timeout=180,
                    max_tets={"vtk-zsweep": 100_000}, skip_views={("vtk-zsweep", "inside")},
+                   view_timeout={("vtk-zsweep", "inside"): 120},
                    paired_frames=20, paired_max_s=30)
+    cfg["no_skip"] = args.no_skip
+    cfg["memory_processes"] = not args.no_memory_processes
+    if args.timeout:
+        cfg["timeout"] = args.timeout
+        cfg["view_timeout"] = {k: args.timeout for k in cfg.get("view_timeout", {})}
     if args.size:
         cfg["size"] = args.size
     if args.frames:
@@ -624,7 +635,7 @@ def image_errors(img, ref):
 
 
 # ---------------------------------------------------------------------------
-# Worker: one scene, one method, every view, in its own process
+# Worker: one scene and view, every method in turn on one window (or one method: --separate-processes)
 
 def make_mapper(method, mesh, info):
     """The mapper with its input set (timed as setup by the caller)."""
@@ -700,8 +711,8 @@ def grab(window, size):
     return np.ascontiguousarray(img[::-1])  # OpenGL rows are bottom first
 
 
-def run_worker(spec_path):
-    import numpy as np
+def worker_prelude():
+    """Dies with the driver, STDThread SMP, every module a method needs imported (not timed)."""
     try:  # die with the driver
         import ctypes
         import signal
@@ -709,184 +720,304 @@ def run_worker(spec_path):
     except (OSError, AttributeError):
         pass
     backend, threads, messages = setup_vtk()
-    import projectedtetra as pt
+    # Imported here, once, so that no method's first frame pays for loading a module that an
+    # earlier method in the same process has already loaded.
+    import projectedtetra  # noqa: F401
     import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
     import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-    from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer, vtkVolume
+    import vtkmodules.vtkRenderingVolume  # noqa: F401
+    import vtkmodules.vtkFiltersCore  # noqa: F401
+    return backend, threads, messages
+
+
+def open_window(size, background):
+    """An offscreen window with one renderer, its context made by an empty Render (not timed)."""
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.SetSize(size, size)
+    renderer = vtkRenderer()
+    renderer.SetBackground(background)
+    window.AddRenderer(renderer)
+    # vtkOpenGLProjectedTetrahedraMapper draws nothing in the very first Render of a new window.
+    window.Render()
+    return window, renderer
+
+
+def trim_heap():
+    """Hands freed heap back to the OS (glibc), so the next method's RSS baseline is not inflated
+    by what the previous one freed. Returns False where there is no malloc_trim."""
+    import gc
+    gc.collect()
+    try:
+        import ctypes
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+        return True
+    except (OSError, AttributeError):
+        return False
+
+
+class ResultLog:
+    """One JSON object per line, flushed at once: what a method measured survives the process."""
+
+    def __init__(self, path):
+        self.f = open(path, "a")
+
+    def __call__(self, **record):
+        record.setdefault("t", time.monotonic())
+        self.f.write(json.dumps(clean(record)) + "\n")
+        self.f.flush()
+
+
+def run_worker(spec_path):
     with open(spec_path) as f:
         spec = json.load(f)
+    backend, threads, messages = worker_prelude()
+    emit = ResultLog(spec["result_path"])
     if spec.get("paired"):
-        return run_paired(spec)
-    method, size, frames = spec["method"], spec["size"], spec["frames"]
-    ours = METHODS[method]["family"] == "ours"
+        return run_paired(spec, emit, messages)
+    abort_at = os.environ.get("PTBENCH_TEST_ABORT", "")  # test hook: method[:view]
     mesh = read_vtu(spec["mesh_path"])
-    result = dict(method=method, smp_backend=backend, smp_threads=threads, views={})
+    emit(event="worker", smp_backend=backend, smp_threads=threads, pid=os.getpid())
     for view, v in spec["views"].items():
-        info = dict(view=view, notes=[])
-        window = vtkRenderWindow()
-        window.SetOffScreenRendering(1)
-        window.SetMultiSamples(0)
-        window.SetSize(size, size)
-        renderer = vtkRenderer()
-        renderer.SetBackground(v["tf"]["background"])
-        window.AddRenderer(renderer)
-        window.Render()  # the context; not part of any method's time
+        window, renderer = open_window(spec["size"], v["tf"]["background"])
         if spec.get("report_gl"):
             caps = window.ReportCapabilities()
-            result["gl"] = [l.strip() for l in caps.splitlines()
-                            if l.strip().startswith(("OpenGL renderer string", "OpenGL version string"))]
-        camera = renderer.GetActiveCamera()
-        apply_camera(v["camera"], camera)
-        prop = make_property(v["tf"])
-        messages.GetOutput()  # flush
-        reset_peak_rss()
-        rss0 = proc_status("VmRSS")
-        t0 = time.perf_counter()
-        try:
-            mapper = make_mapper(method, mesh, info)
-        except NotImplementedError as e:
-            info["status"] = "skipped"
-            info["notes"].append(str(e))
-            result["views"][view] = info
-            continue
-        volume = vtkVolume()
-        volume.SetMapper(mapper)
-        volume.SetProperty(prop)
-        renderer.AddVolume(volume)
-        window.Render()
-        window.WaitForCompletion()
-        info["first_frame_s"] = time.perf_counter() - t0
-        image = grab(window, size)
-        if ours:
-            info["first_stages"] = [mapper.GetLastSortTime(), mapper.GetLastDecomposeTime(),
-                                    mapper.GetLastDrawTime(), mapper.GetLastRenderTime()]
-            info["triangles"] = mapper.GetNumberOfTrianglesDrawn()
-            info["cells_behind_eye"] = mapper.GetNumberOfCellsBehindEye()
-            if METHODS[method]["order"] in ("abuffer", "auto"):
-                info["abuffer_fragments"] = mapper.GetLastABufferFragments()
-        abuffer = ours and METHODS[method]["order"] in ("abuffer", "auto")
-        first_fell_back = abuffer and mapper.GetLastFrameFellBack()
-        times, stages, fallbacks, used = [], [], 0, set()
-        start = time.perf_counter()
-        for f in range(frames):
-            camera.Azimuth(1.0)
+            emit(event="gl", gl=[l.strip() for l in caps.splitlines() if l.strip().startswith(
+                ("OpenGL renderer string", "OpenGL version string"))])
+        for position, method in enumerate(spec["methods"], start=1):
+            emit(event="start", method=method, view=view, load1=os.getloadavg()[0])
+            if abort_at and abort_at in (method, "%s:%s" % (method, view)):
+                os.abort()  # what VTK's failed assertions do (SIGABRT), to test the recovery
             t = time.perf_counter()
-            window.Render()
-            window.WaitForCompletion()
-            times.append(time.perf_counter() - t)
-            if ours:
-                stages.append([mapper.GetLastSortTime(), mapper.GetLastDecomposeTime(),
-                               mapper.GetLastDrawTime(), mapper.GetLastRenderTime()])
-            if ours and hasattr(mapper, "GetLastOrderingUsed"):
-                used.add(mapper.GetOrderingName(mapper.GetLastOrderingUsed()))
-            if abuffer:
-                fallbacks += int(mapper.GetLastFrameFellBack())
-                info["abuffer_fragments"] = max(info["abuffer_fragments"],
-                                                mapper.GetLastABufferFragments())
-            if (f + 1 >= spec["min_frames"] and time.perf_counter() - start > spec["max_orbit_s"]
-                    and f + 1 < frames):
-                info["notes"].append("orbit cut at %d of %d frames (over %.0f s)"
-                                     % (f + 1, frames, spec["max_orbit_s"]))
-                break
-        info["frame_times"] = times
-        if ours:
-            info["stages"] = stages
-            if used:
-                info["ordering_used"] = "+".join(sorted(used))
-                if METHODS[method]["order"] == "auto":
-                    info["notes"].append("automatic ordering drew with " + info["ordering_used"])
-        if abuffer:
-            info["abuffer_fallback_frames"] = fallbacks
-            if fallbacks:
-                info["notes"].append("A-buffer over budget on %d of %d orbit frames (drawn again in "
-                                     "cell order)" % (fallbacks, len(times)))
-        if first_fell_back:
-            # The first frame outgrew the A-buffer's first allocation and was drawn in cell
-            # order; the image compared is a frame at the same camera once it has grown.
-            apply_camera(v["camera"], camera)
-            window.Render()
-            window.WaitForCompletion()
-            if not mapper.GetLastFrameFellBack():
-                image = grab(window, size)
-                info["notes"].append("first frame drawn in cell order (A-buffer growing); image "
-                                     "from a later frame at the same camera")
-            else:
-                info["notes"].append("A-buffer over budget at the scene camera: image in cell order")
-        if ours and spec.get("vtk_model", True):
-            # The same first view under VTK's opacity model: one more frame, untimed.
-            apply_camera(v["camera"], camera)
-            mapper.SetOpacityModel(0)
-            window.Render()
-            window.WaitForCompletion()
-            np.save(spec["image_prefix"] + "-%s-vtkmodel.npy" % view, grab(window, size))
-            info["image_vtk_model"] = spec["image_prefix"] + "-%s-vtkmodel.npy" % view
-        info["mem_peak_mib"] = proc_status("VmHWM")
-        info["mem_delta_mib"] = info["mem_peak_mib"] - rss0
-        np.save(spec["image_prefix"] + "-%s.npy" % view, image)
-        info["image"] = spec["image_prefix"] + "-%s.npy" % view
-        text = messages.GetOutput() or ""
-        if "ERROR" in text:
-            info["status"] = "vtk-error"
-            info["notes"].append(summarize_vtk_messages(text))
-        else:
-            info["status"] = "ok"
-            if "Warning" in text:
-                info["notes"].append(summarize_vtk_messages(text))
-        renderer.RemoveVolume(volume)
-        mapper.ReleaseGraphicsResources(window)
+            info = measure_method(method, mesh, view, v, window, renderer, spec, messages)
+            info["position"] = position
+            info["wall_s"] = time.perf_counter() - t
+            emit(event="done", method=method, view=view, info=info)
+        renderer.RemoveAllViewProps()
         window.Finalize()
-        del volume, mapper, renderer, window
-        result["views"][view] = info
-    with open(spec["result_path"], "w") as f:
-        json.dump(clean(result), f)
+        del renderer, window
     return 0
 
 
-def run_paired(spec):
-    """Two methods, one window each, frames interleaved A B B A ... on the same orbit.
+def measure_method(method, mesh, view, v, window, renderer, spec, messages):
+    """One method on an open window: setup and first frame, orbit, images, peak memory.
 
-    The ratio of their medians is what the targets quote: load from other jobs on the machine
-    drifts over seconds, and interleaving exposes both methods to the same drift.
+    The volume is added to the renderer, measured, removed and its mapper's graphics resources
+    released, so that the next method finds the window as this one did (the window's shader
+    cache is emptied too: every method compiles its own shaders, as in a new window).
     """
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-    from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer, vtkVolume
+    import numpy as np
+    from vtkmodules.vtkRenderingCore import vtkVolume
+    size, frames = spec["size"], spec["frames"]
+    ours = METHODS[method]["family"] == "ours"
+    memory_only = spec.get("memory_only", False)
+    info = dict(view=view, notes=[])
+    camera = renderer.GetActiveCamera()
+    apply_camera(v["camera"], camera)
+    prop = make_property(v["tf"])
+    # vtkStringOutputWindow keeps everything (GetOutput does not clear it, and Initialize is not
+    # wrapped): this method's messages are what comes after this mark.
+    mark = len(messages.GetOutput() or "")
+    info["heap_trimmed"] = trim_heap()
+    reset_peak_rss()
+    rss0 = proc_status("VmRSS")
+    info["rss_before_mib"] = rss0
+    t0 = time.perf_counter()
+    try:
+        mapper = make_mapper(method, mesh, info)
+    except NotImplementedError as e:
+        info["status"] = "skipped"
+        info["notes"].append(str(e))
+        return info
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    renderer.AddVolume(volume)
+    window.Render()
+    window.WaitForCompletion()
+    info["first_frame_s"] = time.perf_counter() - t0
+    image = grab(window, size)
+    if ours:
+        info["first_stages"] = [mapper.GetLastSortTime(), mapper.GetLastDecomposeTime(),
+                                mapper.GetLastDrawTime(), mapper.GetLastRenderTime()]
+        info["triangles"] = mapper.GetNumberOfTrianglesDrawn()
+        info["cells_behind_eye"] = mapper.GetNumberOfCellsBehindEye()
+        if METHODS[method]["order"] in ("abuffer", "auto"):
+            info["abuffer_fragments"] = mapper.GetLastABufferFragments()
+    abuffer = ours and METHODS[method]["order"] in ("abuffer", "auto")
+    first_fell_back = abuffer and mapper.GetLastFrameFellBack()
+    times, stages, fallbacks, used = [], [], 0, set()
+    start = time.perf_counter()
+    for f in range(frames):
+        camera.Azimuth(1.0)
+        t = time.perf_counter()
+        window.Render()
+        window.WaitForCompletion()
+        times.append(time.perf_counter() - t)
+        if ours:
+            stages.append([mapper.GetLastSortTime(), mapper.GetLastDecomposeTime(),
+                           mapper.GetLastDrawTime(), mapper.GetLastRenderTime()])
+        if ours and hasattr(mapper, "GetLastOrderingUsed"):
+            used.add(mapper.GetOrderingName(mapper.GetLastOrderingUsed()))
+        if abuffer:
+            fallbacks += int(mapper.GetLastFrameFellBack())
+            info["abuffer_fragments"] = max(info["abuffer_fragments"],
+                                            mapper.GetLastABufferFragments())
+        if (f + 1 >= spec["min_frames"] and time.perf_counter() - start > spec["max_orbit_s"]
+                and f + 1 < frames):
+            info["notes"].append("orbit cut at %d of %d frames (over %.0f s)"
+                                 % (f + 1, frames, spec["max_orbit_s"]))
+            break
+    info["frame_times"] = times
+    if ours:
+        info["stages"] = stages
+        if used:
+            info["ordering_used"] = "+".join(sorted(used))
+            if METHODS[method]["order"] == "auto":
+                info["notes"].append("automatic ordering drew with " + info["ordering_used"])
+    if abuffer:
+        info["abuffer_fallback_frames"] = fallbacks
+        if fallbacks:
+            info["notes"].append("A-buffer over budget on %d of %d orbit frames (drawn again in "
+                                 "cell order)" % (fallbacks, len(times)))
+    if first_fell_back:
+        # The first frame outgrew the A-buffer's first allocation and was drawn in cell
+        # order; the image compared is a frame at the same camera once it has grown.
+        apply_camera(v["camera"], camera)
+        window.Render()
+        window.WaitForCompletion()
+        if not mapper.GetLastFrameFellBack():
+            image = grab(window, size)
+            info["notes"].append("first frame drawn in cell order (A-buffer growing); image "
+                                 "from a later frame at the same camera")
+        else:
+            info["notes"].append("A-buffer over budget at the scene camera: image in cell order")
+    prefix = os.path.join(spec["image_dir"], "%s-%s-%s" % (spec["scene"], method, view))
+    if ours and spec.get("vtk_model", True):
+        # The same first view under VTK's opacity model: one more frame, untimed.
+        apply_camera(v["camera"], camera)
+        mapper.SetOpacityModel(0)
+        window.Render()
+        window.WaitForCompletion()
+        if not memory_only:
+            np.save(prefix + "-vtkmodel.npy", grab(window, size))
+            info["image_vtk_model"] = prefix + "-vtkmodel.npy"
+    info["mem_peak_mib"] = proc_status("VmHWM")
+    info["mem_delta_mib"] = info["mem_peak_mib"] - rss0
+    if not memory_only:
+        np.save(prefix + ".npy", image)
+        info["image"] = prefix + ".npy"
+    text = (messages.GetOutput() or "")[mark:]
+    if "ERROR" in text:
+        info["status"] = "vtk-error"
+        info["notes"].append(summarize_vtk_messages(text))
+    else:
+        info["status"] = "ok"
+        if "Warning" in text:
+            info["notes"].append(summarize_vtk_messages(text))
+    renderer.RemoveVolume(volume)
+    mapper.ReleaseGraphicsResources(window)
+    window.GetShaderCache().ReleaseGraphicsResources(window)
+    del volume, mapper
+    return info
+
+
+def run_paired(spec, emit, messages):
+    """Two methods on one window, frames interleaved A B B A ... on the same orbit.
+
+    Both volumes stay in the renderer; before each frame the one not measured is hidden
+    (vtkVolume visibility 0: the renderer does not call its mapper). Every frame f turns the
+    camera by 1 degree and renders both methods at that camera, A then B for even f, B then A
+    for odd f. The ratio of their medians is what the targets quote: the load from other jobs
+    on the machine drifts over seconds, and interleaving exposes both methods to the same drift.
+
+    Checked on the way: the hidden mapper's TimeToDraw never changes during the other's frames
+    (it did not run), and A's frames with B hidden take what they take with B out of the
+    renderer (toggle_ratio, interleaved, near 1 where hiding adds no work).
+    With spec["one_window"] false, each method has its own window instead (the old design).
+    """
+    import numpy as np
     size, frames = spec["size"], spec["frames"]
     mesh = read_vtu(spec["mesh_path"])
     (view, v), = spec["views"].items()
+    one_window = spec.get("one_window", True)
+    shared = open_window(size, v["tf"]["background"]) if one_window else None
+    if shared:
+        apply_camera(v["camera"], shared[1].GetActiveCamera())
     sides = []
+    from vtkmodules.vtkRenderingCore import vtkVolume
     for method in spec["paired"]:
-        window = vtkRenderWindow()
-        window.SetOffScreenRendering(1)
-        window.SetMultiSamples(0)
-        window.SetSize(size, size)
-        renderer = vtkRenderer()
-        renderer.SetBackground(v["tf"]["background"])
-        window.AddRenderer(renderer)
-        window.Render()
-        apply_camera(v["camera"], renderer.GetActiveCamera())
+        emit(event="start", method=method, view=view, load1=os.getloadavg()[0])
+        window, renderer = shared or open_window(size, v["tf"]["background"])
+        if not shared:
+            apply_camera(v["camera"], renderer.GetActiveCamera())
         mapper = make_mapper(method, mesh, {})
         volume = vtkVolume()
         volume.SetMapper(mapper)
         volume.SetProperty(make_property(v["tf"]))
+        for s in sides:
+            s["volume"].SetVisibility(0)
         renderer.AddVolume(volume)
-        window.Render()
+        window.Render()  # setup and first frame, not counted
         window.WaitForCompletion()
-        sides.append(dict(method=method, window=window, camera=renderer.GetActiveCamera(),
-                          mapper=mapper, volume=volume, renderer=renderer, times=[]))
+        sides.append(dict(method=method, window=window, renderer=renderer, mapper=mapper,
+                          volume=volume, camera=renderer.GetActiveCamera(), times=[]))
+
+    def show(side):
+        for s in sides:
+            s["volume"].SetVisibility(1 if s is side else 0)
+
+    def frame(side):
+        """Renders side alone; returns its time and whether every hidden mapper stayed idle."""
+        show(side)
+        hidden = [(s["mapper"], s["mapper"].GetTimeToDraw()) for s in sides if s is not side]
+        t = time.perf_counter()
+        side["window"].Render()
+        side["window"].WaitForCompletion()
+        dt = time.perf_counter() - t
+        return dt, all(m.GetTimeToDraw() == before for m, before in hidden)
+
+    result = dict(view=view, one_window=one_window)
+    idle = True
+    if one_window and len(sides) == 2:
+        # Toggle check: A with B hidden against A with B out of the renderer, interleaved.
+        a, b = sides
+        camera = a["camera"]
+        frame(a)  # A's first frame since B's setup, not counted
+        hidden_t, removed_t = [], []
+        for k in range(spec.get("toggle_frames", 4)):
+            for state in (("hidden", "removed") if k % 2 == 0 else ("removed", "hidden")):
+                camera.Azimuth(1.0)  # a new camera every frame: no mapper skips its sort
+                if state == "removed":
+                    a["renderer"].RemoveVolume(b["volume"])
+                dt, ok = frame(a)
+                (removed_t if state == "removed" else hidden_t).append(dt)
+                idle = idle and ok
+                if state == "removed":
+                    a["renderer"].AddVolume(b["volume"])
+        result["toggle_hidden_s"] = float(np.median(hidden_t))
+        result["toggle_removed_s"] = float(np.median(removed_t))
+        result["toggle_ratio"] = result["toggle_hidden_s"] / result["toggle_removed_s"]
+        for side in sides:  # back to where the orbit starts; B set up again if removal released it
+            apply_camera(v["camera"], side["camera"])
+        frame(b)
     start = time.perf_counter()
     for f in range(frames):
+        if shared:
+            shared[1].GetActiveCamera().Azimuth(1.0)
         for side in (sides if f % 2 == 0 else sides[::-1]):
-            side["camera"].Azimuth(1.0)
-            t = time.perf_counter()
-            side["window"].Render()
-            side["window"].WaitForCompletion()
-            side["times"].append(time.perf_counter() - t)
+            if not shared:
+                side["camera"].Azimuth(1.0)
+            dt, ok = frame(side)
+            side["times"].append(dt)
+            idle = idle and ok
         if f + 1 >= spec["min_frames"] and time.perf_counter() - start > spec["paired_max_s"]:
             break
-    result = dict(paired={s["method"]: s["times"] for s in sides}, view=view)
-    with open(spec["result_path"], "w") as f:
-        json.dump(clean(result), f)
+    result["paired"] = {s["method"]: s["times"] for s in sides}
+    result["hidden_mapper_idle"] = idle if one_window else None
+    emit(event="paired", **result)
     return 0
 
 
@@ -939,44 +1070,213 @@ def machine_description():
                 python=sys.version.split()[0], source=rev)
 
 
-def run_method(scene, views, method, cfg, cache, env, image_dir, report_gl=False, timeout=600,
-               paired=None):
-    frames = cfg.get("paired_frames", cfg["frames"]) if paired else cfg["frames"]
-    spec = dict(method=method, size=cfg["size"], frames=frames, paired=paired,
+def describe_exit(rc):
+    if rc is not None and rc < 0:
+        import signal
+        try:
+            return "signal %s" % signal.Signals(-rc).name
+        except ValueError:
+            return "signal %d" % -rc
+    return "exit %s" % rc
+
+
+def worker_spec(scene, view, cfg, image_dir, **extra):
+    spec = dict(scene=scene["name"], size=cfg["size"], frames=cfg["frames"],
                 min_frames=min(cfg["frames"], 3), max_orbit_s=cfg["max_orbit_s"],
                 paired_max_s=cfg.get("paired_max_s", 2 * cfg["max_orbit_s"]),
-                mesh_path=scene["mesh_path"], report_gl=report_gl,
-                views={v: scene["views"][v] for v in views},
-                image_prefix=os.path.join(image_dir, "%s-%s" % (scene["name"], method)))
+                mesh_path=scene["mesh_path"], views={view: scene["views"][view]},
+                image_dir=image_dir)
+    spec.update(extra)
+    return spec
+
+
+def start_worker(spec, cache, env, log_path):
     fd, spec_path = tempfile.mkstemp(prefix="spec-", suffix=".json", dir=cache)
     os.close(fd)
     spec["result_path"] = spec_path.replace("spec-", "result-")
     with open(spec_path, "w") as f:
         json.dump(spec, f)
-    log_path = spec["image_prefix"] + "-" + "+".join(views) + ("-paired" if paired else "") + ".log"
+    open(spec["result_path"], "w").close()
+    logf = open(log_path, "w")
+    proc = subprocess.Popen([sys.executable, os.path.abspath(__file__), "--worker", spec_path],
+                            env=env, stdout=logf, stderr=subprocess.STDOUT)
+    return proc, logf, spec_path
+
+
+class RecordReader:
+    """Reads the worker's result file as it grows, one JSON record per complete line."""
+
+    def __init__(self, path):
+        self.path, self.offset, self.partial = path, 0, ""
+
+    def new(self):
+        try:
+            with open(self.path) as f:
+                f.seek(self.offset)
+                text = f.read()
+                self.offset = f.tell()
+        except OSError:
+            return []
+        text, self.partial = self.partial + text, ""
+        lines = text.split("\n")
+        self.partial = lines.pop()  # "" after a complete line; else a line still being written
+        out = []
+        for line in lines:
+            try:
+                out.append(json.loads(line))
+            except ValueError:
+                pass
+        return out
+
+
+def run_workers(scene, view, methods, cfg, cache, env, image_dir, timeouts, separate=False,
+                report_gl=False, memory_only=False, on_result=None):
+    """Runs methods on one scene and view in worker processes; -> ({method: outcome}, gl).
+
+    Shared (the default): one worker renders every method in turn on its one window. Each
+    method's result is in the result file as soon as it is measured; if the worker dies (VTK's
+    ZSweep aborts the process on some inputs) or a method runs past its timeout (the worker is
+    killed), that method is marked crashed or timeout and a new worker runs the methods not yet
+    run. separate: one worker per method, each with its own window (--separate-processes).
+    An outcome is dict(status, info, load1, worker, wall_s).
+    """
+    pending = list(methods)
+    out, gl, n = {}, None, 0
+    while pending:
+        batch = pending[:1] if separate else list(pending)
+        n += 1
+        tag = "%s-%s-%s" % (scene["name"], view, batch[0] if separate else "shared-%d" % n)
+        if memory_only:
+            tag += "-memory"
+        log_path = os.path.join(image_dir, tag + ".log")
+        spec = worker_spec(scene, view, cfg, image_dir, methods=batch, memory_only=memory_only,
+                           report_gl=report_gl and gl is None)
+        if memory_only:
+            spec.update(frames=1, min_frames=1, max_orbit_s=0)
+        proc, logf, spec_path = start_worker(spec, cache, env, log_path)
+        reader = RecordReader(spec["result_path"])
+        current, since, started, load = None, time.monotonic(), False, None
+        worker_name = "own" if separate else "shared-%d" % n
+        timed_out = None
+        while True:
+            try:
+                rc = proc.wait(timeout=0.5)
+            except subprocess.TimeoutExpired:
+                rc = None
+            for rec in reader.new():
+                ev = rec.get("event")
+                if ev == "gl":
+                    gl = rec["gl"]
+                elif ev == "start":
+                    current, since, started = rec["method"], rec["t"], True
+                    load = rec.get("load1")
+                elif ev == "done":
+                    m = rec["method"]
+                    info = rec["info"]
+                    out[m] = dict(status=info.get("status", "ok"), info=info, load1=load,
+                                  worker=worker_name, wall_s=info.get("wall_s"))
+                    if m in pending:
+                        pending.remove(m)
+                    current, since = None, rec["t"]
+                    if on_result:
+                        on_result(m, out[m])
+            if rc is not None:
+                break
+            limit = timeouts.get(current, cfg["timeout"]) if current else cfg["timeout"]
+            if time.monotonic() - since > limit:
+                proc.kill()
+                proc.wait()
+                timed_out = limit
+                break
+        logf.close()
+        for p in (spec_path, spec["result_path"]):
+            if os.path.exists(p):
+                os.remove(p)
+        if current is not None:  # died or killed inside a method
+            status = ("timeout (%d s)" % timed_out if timed_out is not None else
+                      "crashed (%s, see %s)" % (describe_exit(rc), log_path))
+            out[current] = dict(status=status, info=None, load1=load, worker=worker_name,
+                                wall_s=None)
+            pending.remove(current)
+            if on_result:
+                on_result(current, out[current])
+        elif pending and (not started or rc == 0 or separate):
+            # Died (or hung) before its first method, or exited without running them: the
+            # methods left would fail the same way; mark them instead of starting again.
+            why = ("timeout (%d s) before the first method" % timed_out if timed_out is not None
+                   else "crashed (%s, see %s)" % (describe_exit(rc), log_path) if rc
+                   else "no result (see %s)" % log_path)
+            for m in batch:
+                if m in pending:
+                    out[m] = dict(status=why, info=None, load1=None, worker=worker_name,
+                                  wall_s=None)
+                    pending.remove(m)
+                    if on_result:
+                        on_result(m, out[m])
+        # else: died between two methods (after one's result, before the next started):
+        # a new worker runs the rest.
+    return out, gl
+
+
+def run_pair(scene, view, a, b, cfg, cache, env, image_dir, one_window=True):
+    """The interleaved pair (run_paired) in its own worker; -> (result or None, status, load)."""
+    spec = worker_spec(scene, view, cfg, image_dir, paired=[a, b], one_window=one_window,
+                       frames=cfg.get("paired_frames", cfg["frames"]))
+    log_path = os.path.join(image_dir, "%s-%s-paired-%s-%s.log" % (scene["name"], view, a, b))
     load = os.getloadavg()[0]
-    t = time.perf_counter()
-    status, result = "ok", None
-    with open(log_path, "w") as logf:
-        try:
-            proc = subprocess.run([sys.executable, os.path.abspath(__file__), "--worker", spec_path],
-                                  env=env, stdout=logf, stderr=subprocess.STDOUT,
-                                  timeout=timeout)
-            if proc.returncode != 0:
-                status = "crashed (exit %d, see %s)" % (proc.returncode, log_path)
-        except subprocess.TimeoutExpired:
-            status = "timeout (%d s)" % timeout
-    wall = time.perf_counter() - t
-    if status == "ok":
-        try:
-            with open(spec["result_path"]) as f:
-                result = json.load(f)
-        except (OSError, ValueError):
-            status = "no result (see %s)" % log_path
+    proc, logf, spec_path = start_worker(spec, cache, env, log_path)
+    status = "ok"
+    try:
+        rc = proc.wait(timeout=cfg["timeout"])
+        if rc != 0:
+            status = "crashed (%s, see %s)" % (describe_exit(rc), log_path)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+        status = "timeout (%d s)" % cfg["timeout"]
+    logf.close()
+    result = None
+    for rec in RecordReader(spec["result_path"]).new():
+        if rec.get("event") == "paired":
+            result = rec
     for p in (spec_path, spec["result_path"]):
         if os.path.exists(p):
             os.remove(p)
-    return status, result, wall, load
+    if result is None and status == "ok":
+        status = "no result (see %s)" % log_path
+    return result, status, load
+
+
+def skip_reason(cfg, mode, scene, method, view):
+    """Why the mode does not run method on this scene and view, or None (--no-skip: never)."""
+    if cfg.get("no_skip"):
+        return None
+    limit = cfg.get("max_tets", {}).get(method)
+    if limit and scene["tets"] > limit:
+        return "%s mode runs %s up to %s tetrahedra (--full or --no-skip runs it)" % (
+            mode, method, human(limit))
+    if (method, view) in cfg.get("skip_views", ()):
+        return ("%s mode skips %s with the eye inside the mesh: it did not finish a frame in 600 s "
+                "in a trial (--full or --no-skip tries it for %d s)"
+                % (mode, method, cfg["view_timeout"][(method, view)]))
+    return None
+
+
+def log_row(row):
+    m, v = row["method"], row["view"]
+    if row.get("median_s") is not None:
+        extra = ""
+        if row.get("sort_s") is not None:
+            extra = " [sort %.1f, decompose %.1f, draw %.1f ms]" % (
+                1e3 * row["sort_s"], 1e3 * row["decompose_s"], 1e3 * row["draw_s"])
+        log("  %-17s %-10s first %6.3f s, median %7.1f ms (%d frames)%s, %.1f dB, "
+            "peak %+.0f MiB, load %.1f, %.0f s, %s%s" % (
+                m, v, row["first_frame_s"], 1e3 * row["median_s"], row["frames"], extra,
+                row["psnr_db"], row["mem_delta_mib"] or 0, row["load1"],
+                row.get("worker_wall_s") or 0, row.get("worker", "?"),
+                "; " + row["notes"] if row.get("notes") else ""))
+    else:
+        log("  %-17s %-10s %s %s" % (m, v, row["status"], row.get("notes", "")))
 
 
 def summarize_view(scene, view, method, cfg, info, status, load, refs):
@@ -995,7 +1295,8 @@ def summarize_view(scene, view, method, cfg, info, status, load, refs):
                frames=len(times), median_s=float(np.median(times)) if times else None,
                min_s=min(times) if times else None, max_s=max(times) if times else None,
                q1_s=percentile(times, 25), q3_s=percentile(times, 75),
-               mem_peak_mib=info.get("mem_peak_mib"), mem_delta_mib=info.get("mem_delta_mib"))
+               mem_peak_mib=info.get("mem_peak_mib"), mem_delta_mib=info.get("mem_delta_mib"),
+               position=info.get("position"))
     if times:
         row["fps"] = 1.0 / row["median_s"]
     if info.get("stages"):
@@ -1027,10 +1328,12 @@ CSV_FIELDS = ["series", "scene", "view", "tetrahedra", "method", "family", "mode
               "height", "status", "first_frame_s", "setup_s", "frames", "median_s", "min_s",
               "q1_s", "q3_s", "max_s", "fps", "sort_s", "decompose_s", "draw_s", "mapper_s",
               "first_sort_s", "first_decompose_s", "first_draw_s", "first_mapper_s",
-              "mem_peak_mib", "mem_delta_mib", "rmse", "psnr_db", "max_err", "bad_px",
+              "mem_peak_mib", "mem_delta_mib", "mem_from", "mem_shared_peak_mib",
+              "mem_shared_delta_mib", "mem_shared_rss_before_mib", "rmse", "psnr_db", "max_err",
+              "bad_px",
               "rmse_vtk_model", "psnr_vtk_model_db", "max_err_vtk_model", "triangles",
               "cells_behind_eye", "ordering_used", "abuffer_fragments", "abuffer_fallback_frames",
-              "load1", "worker_wall_s", "notes", "label"]
+              "load1", "worker", "position", "worker_wall_s", "notes", "label"]
 
 
 def fmt_csv(v):
@@ -1061,7 +1364,8 @@ def compute_targets(rows, paired_rows=()):
     """The issue's targets, as ratios measured in this run (not asserted).
 
     Time ratios come from the interleaved runs (run_paired) where there is one, else from the
-    two methods' own runs; PSNR from the methods' own runs.
+    two methods' own runs (one after the other, not interleaved); PSNR from the methods' own
+    runs. The JSON keys separate_runs_* keep their names: those ratios, not interleaved.
     """
     def pair(scene, view, a, b):
         for p in paired_rows:
@@ -1110,6 +1414,20 @@ def compute_targets(rows, paired_rows=()):
     return out
 
 
+def design_text(separate, memory_processes):
+    if separate:
+        return ("Processes: one worker per scene, view and method, each with its own window "
+                "(--separate-processes), memory from that worker; the target pairs interleaved "
+                "on two windows in one worker.")
+    return ("Processes: one worker per scene and view renders every method in turn on one window "
+            "(`worker` shared-1; shared-2... after a crash or timeout, for the methods left); "
+            "memory (mem_peak_mib, mem_delta_mib) from %s; the target pairs interleaved on one "
+            "window in one worker." % (
+                "a short worker per method (mem_from; mem_shared_* from the shared worker)"
+                if memory_processes else "the shared worker (mem_from), which keeps what "
+                "earlier methods freed and can understate a method's peak"))
+
+
 def stage_text(stages, total):
     names = ("sort", "classify+decompose", "draw")
     parts = []
@@ -1125,8 +1443,8 @@ def targets_text(t):
     if ex:
         lines.append("Target 1: exact (centroid order) against vtkOpenGLProjectedTetrahedraMapper on "
                      "the same scene: no slower, and +10 dB PSNR (both under linear-tau). Times: "
-                     "the two interleaved frame by frame in one process (ABBA), median; in "
-                     "brackets the ratio of their separate runs.")
+                     "the two interleaved frame by frame on one window (ABBA), median; in "
+                     "brackets the ratio of their own, not interleaved, runs.")
         lines.append("")
         lines.append("| scene/view | tets | exact ms | vtk-pt ms | time ratio | exact dB | vtk-pt dB "
                      "| gain dB | met | exact's stages (own run) |")
@@ -1154,7 +1472,7 @@ def targets_text(t):
                      "at 500 thousand tetrahedra: 5x faster.")
         lines.append("")
         lines.append("%s (%d tets), interleaved: classic %.1f ms, vtk-pt %.1f ms per frame: %.2fx "
-                     "faster (separate runs: %.2fx); target 5x %s. Classic's stages (own run, "
+                     "faster (own runs, not interleaved: %.2fx); target 5x %s. Classic's stages (own run, "
                      "%.1f ms in the mapper): %s." % (
                          c["scene"], c["tetrahedra"], 1e3 * c["classic_s"], 1e3 * c["vtk_pt_s"],
                          c["speedup"], c["separate_runs_speedup"],
@@ -1388,7 +1706,8 @@ def verify_outputs(out_dir, expect_methods):
             rows = list(csv.DictReader(f))
         if not rows:
             problems.append("results.csv has no rows")
-        for col in ("scene", "method", "median_s", "psnr_db", "first_frame_s", "mem_peak_mib"):
+        for col in ("scene", "method", "median_s", "psnr_db", "first_frame_s", "mem_peak_mib",
+                    "mem_from", "worker"):
             if rows and col not in rows[0]:
                 problems.append("results.csv lacks column " + col)
         for r in rows:
@@ -1398,7 +1717,7 @@ def verify_outputs(out_dir, expect_methods):
                 problems.append("row %s/%s/%s status %s" % (r["scene"], r["view"], r["method"],
                                                              r["status"]))
                 continue
-            for col in ("median_s", "psnr_db", "first_frame_s", "rmse"):
+            for col in ("median_s", "psnr_db", "first_frame_s", "rmse", "mem_delta_mib"):
                 try:
                     float(r[col])
                 except ValueError:
@@ -1415,6 +1734,14 @@ def verify_outputs(out_dir, expect_methods):
         for key in ("machine", "config", "rows", "targets"):
             if key not in doc:
                 problems.append("results.json lacks '%s'" % key)
+        pairs = doc.get("targets", {}).get("paired", [])
+        if not pairs:
+            problems.append("results.json has no interleaved pair")
+        for p in pairs:
+            # On one window the method not measured is hidden; had its mapper run, the
+            # interleaved times would include it.
+            if p.get("one_window") and p.get("hidden_mapper_idle") is not True:
+                problems.append("pair %s/%s: the hidden volume's mapper ran" % (p["a"], p["b"]))
     except (OSError, ValueError) as e:
         problems.append("results.json unreadable (%s)" % e)
     pngs = [p for p in os.listdir(out_dir) if p.endswith(".png")] if os.path.isdir(out_dir) else []
@@ -1483,6 +1810,20 @@ def main():
     ap.add_argument("--separate-nodes", action="store_true",
                     help="keep colour and opacity nodes apart in tf.json (shows VTK's integrators "
                     "reading opacity at the colour nodes only; see merge_nodes)")
+    ap.add_argument("--separate-processes", action="store_true",
+                    help="one worker process and window per scene, view and method (the old "
+                    "design), and the target pairs on two windows; default: one worker per scene "
+                    "and view renders every method in turn on one window")
+    ap.add_argument("--no-memory-processes", action="store_true",
+                    help="skip the short worker per method (setup, first frame, one orbit frame) "
+                    "that gives the memory columns; they then come from the shared worker "
+                    "(mem_from says which)")
+    ap.add_argument("--no-skip", action="store_true",
+                    help="run what the mode skips (ZSweep above its size limit or from inside), "
+                    "with the mode's timeouts")
+    ap.add_argument("--timeout", type=float,
+                    help="seconds one method may take on one view before its worker is killed "
+                    "(default: the mode's)")
     ap.add_argument("--verify", action="store_true", help="check the outputs after the run")
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -1549,6 +1890,7 @@ def main():
     rows = []
     paired_rows = []
     gl = None
+    separate = args.separate_processes
     for s in scenes:
         views = list(s["views"])
         methods = cfg["scaling_methods"] if s["name"].startswith("star-") and not args.tiny \
@@ -1561,47 +1903,68 @@ def main():
                 if dt:
                     log("  reference %s/%s %s: %.2f s" % (s["name"], v, model, dt))
         log("%s: %d tetrahedra, views %s" % (s["name"], s["tets"], ", ".join(views)))
-        for m in methods:
-            limit = cfg.get("max_tets", {}).get(m)
-            for v in views:
-                why = None
-                if limit and s["tets"] > limit:
-                    why = ("%s mode runs %s up to %s tetrahedra (--full runs it)"
-                           % (mode, m, human(limit)))
-                elif (m, v) in cfg.get("skip_views", ()):
-                    why = ("%s mode skips %s with the eye inside the mesh: it did not finish a frame "
-                           "in 600 s in a trial (--full tries it for %d s)" % (mode, m, 120))
+        by_key = {}
+        for v in views:
+            run, timeouts = [], {}
+            for m in methods:
+                why = skip_reason(cfg, mode, s, m, v)
                 if why:
                     row = summarize_view(s, v, m, cfg, None, "skipped", os.getloadavg()[0], refs[v])
                     row["notes"] = why
-                    rows.append(row)
+                    by_key[(m, v)] = row
                     log("  %-17s %-10s skipped: %s" % (m, v, row["notes"]))
                     continue
-                # One process per scene, view and method: its own peak memory, and a crash
-                # (VTK aborts on some inputs) loses only that point.
-                status, result, wall, load = run_method(
-                    s, [v], m, cfg, cache, env, image_dir, report_gl=gl is None,
-                    timeout=cfg.get("view_timeout", {}).get((m, v), cfg["timeout"]))
-                if result and result.get("gl"):
-                    gl = result["gl"]
-                info = result["views"].get(v) if result else None
-                row = summarize_view(s, v, m, cfg, info, status, load, refs[v])
-                row["worker_wall_s"] = wall
-                rows.append(row)
-                if row.get("median_s") is not None:
-                    extra = ""
-                    if row.get("sort_s") is not None:
-                        extra = " [sort %.1f, decompose %.1f, draw %.1f ms]" % (
-                            1e3 * row["sort_s"], 1e3 * row["decompose_s"], 1e3 * row["draw_s"])
-                    log("  %-17s %-10s first %6.3f s, median %7.1f ms (%d frames)%s, %.1f dB, "
-                        "peak %.0f MiB, load %.1f, %.0f s%s" % (
-                            m, v, row["first_frame_s"], 1e3 * row["median_s"], row["frames"], extra,
-                            row["psnr_db"], row["mem_peak_mib"] or 0, load, wall,
-                            "; " + row["notes"] if row.get("notes") else ""))
-                else:
-                    log("  %-17s %-10s %s %s" % (m, v, row["status"], row.get("notes", "")))
+                run.append(m)
+                timeouts[m] = cfg.get("view_timeout", {}).get((m, v), cfg["timeout"])
+
+            def on_result(m, outcome, v=v):
+                info = outcome["info"]
+                load = outcome["load1"] if outcome["load1"] is not None else os.getloadavg()[0]
+                row = summarize_view(s, v, m, cfg, info, outcome["status"], load, refs[v])
+                row["worker_wall_s"] = outcome["wall_s"]
+                row["worker"] = outcome["worker"]
+                if info and info.get("mem_peak_mib") is not None:
+                    if separate:
+                        row["mem_from"] = "own process"
+                    else:  # replaced below by the method's own process where that runs
+                        row["mem_from"] = "shared process, method %d" % info["position"]
+                        row["mem_shared_peak_mib"] = info["mem_peak_mib"]
+                        row["mem_shared_delta_mib"] = info["mem_delta_mib"]
+                        row["mem_shared_rss_before_mib"] = info["rss_before_mib"]
+                by_key[(m, v)] = row
+                log_row(row)
+
+            # Shared: one worker for the view, every method in turn on its window; a crash or a
+            # timeout costs only that method (the rest go on in a new worker).
+            _, g = run_workers(s, v, run, cfg, cache, env, image_dir, timeouts, separate=separate,
+                               report_gl=gl is None, on_result=on_result)
+            gl = gl or g
+            if cfg["memory_processes"] and not separate:
+                ok = [m for m in run if by_key[(m, v)].get("median_s") is not None]
+                mem, _ = run_workers(s, v, ok, cfg, cache, env, image_dir, timeouts, separate=True,
+                                     memory_only=True)
+                parts = []
+                for m in ok:
+                    o = mem.get(m)
+                    row = by_key[(m, v)]
+                    if o and o["info"] and o["info"].get("mem_peak_mib") is not None:
+                        row["mem_peak_mib"] = o["info"]["mem_peak_mib"]
+                        row["mem_delta_mib"] = o["info"]["mem_delta_mib"]
+                        row["mem_from"] = "own process"
+                        parts.append("%s %+.0f (shared %+.0f)" % (m, row["mem_delta_mib"],
+                                                                  row["mem_shared_delta_mib"]))
+                    else:
+                        row["notes"] = "; ".join(x for x in (row.get("notes"), (
+                            "memory from the shared process: its own process %s"
+                            % (o["status"] if o else "gave no result"))) if x)
+                        parts.append("%s %s" % (m, o["status"] if o else "no result"))
+                log("  memory, own processes, %s, MiB over the loaded mesh: %s"
+                    % (v, ", ".join(parts)))
+        for m in methods:
+            for v in views:
+                rows.append(by_key[(m, v)])
         s["refs"] = refs
-        # The targets' pairs, interleaved in one process (see run_paired).
+        # The targets' pairs, interleaved on one window (see run_paired).
         pairs = []
         if "vtk-pt" in methods and "exact-centroid" in methods \
                 and not s["name"].startswith("star-") or args.tiny:
@@ -1613,20 +1976,29 @@ def main():
             if args.tiny:
                 a = "classic-centroid"
             for v in views:
-                status, result, wall, load = run_method(
-                    s, [v], a, cfg, cache, env, image_dir, paired=[a, b],
-                    timeout=cfg["timeout"])
-                if not result or "paired" not in result:
+                result, status, load = run_pair(s, v, a, b, cfg, cache, env, image_dir,
+                                                one_window=not separate)
+                if not result:
                     log("  paired %s / %s %s: %s" % (a, b, v, status))
                     continue
                 ta, tb = (sorted(result["paired"][x]) for x in (a, b))
                 p = dict(scene=s["name"], view=v, tetrahedra=s["tets"], a=a, b=b, frames=len(ta),
-                         a_median_s=ta[len(ta) // 2], b_median_s=tb[len(tb) // 2], load1=load)
+                         a_median_s=ta[len(ta) // 2], b_median_s=tb[len(tb) // 2], load1=load,
+                         one_window=result["one_window"],
+                         hidden_mapper_idle=result.get("hidden_mapper_idle"),
+                         toggle_ratio=result.get("toggle_ratio"),
+                         toggle_hidden_s=result.get("toggle_hidden_s"),
+                         toggle_removed_s=result.get("toggle_removed_s"))
                 p["ratio_a_over_b"] = p["a_median_s"] / p["b_median_s"]
                 paired_rows.append(p)
-                log("  paired %s / %s %-10s %d frames each, ABBA: %.1f / %.1f ms = %.2fx, load %.1f"
-                    % (a, b, v, len(ta), 1e3 * p["a_median_s"], 1e3 * p["b_median_s"],
-                       p["ratio_a_over_b"], load))
+                toggle = ""
+                if p["toggle_ratio"] is not None:
+                    toggle = "; %s hidden / removed %.2fx, hidden mapper %s" % (
+                        b, p["toggle_ratio"], "idle" if p["hidden_mapper_idle"] else "RAN")
+                log("  paired %s / %s %-10s %d frames each, ABBA on %s: %.1f / %.1f ms = %.2fx, "
+                    "load %.1f%s" % (a, b, v, len(ta), "one window" if p["one_window"] else
+                                     "two windows", 1e3 * p["a_median_s"], 1e3 * p["b_median_s"],
+                                     p["ratio_a_over_b"], load, toggle))
 
     load_end = os.getloadavg()
     rebuilt = [p for (p, t), (_, t2) in zip(stamp, build_stamp()) if t != t2]
@@ -1672,6 +2044,8 @@ def main():
                        machine["cpu"], machine["cores"], machine["memory"],
                        "; ".join(" ".join(g.split()) for g in (gl or ["OpenGL ?"])), backend,
                        threads, load_start[0], load_end[0], elapsed, machine["source"] or "?"))
+    summary.append("")
+    summary.append(design_text(separate, cfg["memory_processes"]))
     summary.append("")
     summary.append("Median time per orbit frame / PSNR of the first frame against the exact "
                    "image (linear-tau model; vtk-resample128 against VTK's model):")
@@ -1731,7 +2105,8 @@ def main():
                                         source=s["source"], views=list(s["views"]))
                                    for s in scenes], skipped=skipped,
                            opacity_models="VTK's unstructured mappers and ours: linear-tau; "
-                                          "vtk-resample128: vtk"),
+                                          "vtk-resample128: vtk",
+                           processes=design_text(separate, cfg["memory_processes"])),
                rows=[{k: v for k, v in r.items() if k != "image"} for r in rows],
                targets=targets, charts=charts)
     with open(os.path.join(out_dir, "results.json"), "w") as f:
