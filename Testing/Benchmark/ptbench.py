@@ -1423,7 +1423,8 @@ def design_text(separate, memory_processes):
             "(`worker` shared-1; shared-2... after a crash or timeout, for the methods left); "
             "memory (mem_peak_mib, mem_delta_mib) from %s; the target pairs interleaved on one "
             "window in one worker." % (
-                "a short worker per method (mem_from; mem_shared_* from the shared worker)"
+                "a short worker per method but the first of each shared worker (mem_from; "
+                "mem_shared_* from the shared worker)"
                 if memory_processes else "the shared worker (mem_from), which keeps what "
                 "earlier methods freed and can understate a method's peak"))
 
@@ -1926,8 +1927,12 @@ def main():
                 if info and info.get("mem_peak_mib") is not None:
                     if separate:
                         row["mem_from"] = "own process"
+                    elif info["position"] == 1:
+                        # Nothing ran before it in that worker: what its own process would see.
+                        row["mem_from"] = "shared process, method 1 (first: as its own)"
                     else:  # replaced below by the method's own process where that runs
                         row["mem_from"] = "shared process, method %d" % info["position"]
+                    if not separate:
                         row["mem_shared_peak_mib"] = info["mem_peak_mib"]
                         row["mem_shared_delta_mib"] = info["mem_delta_mib"]
                         row["mem_shared_rss_before_mib"] = info["rss_before_mib"]
@@ -1940,9 +1945,12 @@ def main():
                                report_gl=gl is None, on_result=on_result)
             gl = gl or g
             if cfg["memory_processes"] and not separate:
-                ok = [m for m in run if by_key[(m, v)].get("median_s") is not None]
+                # A memory worker for every method that ran but the first of a shared worker
+                # (nothing ran before it there).
+                ok = [m for m in run if by_key[(m, v)].get("median_s") is not None
+                      and by_key[(m, v)].get("position") != 1]
                 mem, _ = run_workers(s, v, ok, cfg, cache, env, image_dir, timeouts, separate=True,
-                                     memory_only=True)
+                                     memory_only=True) if ok else ({}, None)
                 parts = []
                 for m in ok:
                     o = mem.get(m)
@@ -1958,8 +1966,9 @@ def main():
                             "memory from the shared process: its own process %s"
                             % (o["status"] if o else "gave no result"))) if x)
                         parts.append("%s %s" % (m, o["status"] if o else "no result"))
-                log("  memory, own processes, %s, MiB over the loaded mesh: %s"
-                    % (v, ", ".join(parts)))
+                if parts:
+                    log("  memory, own processes, %s, MiB over the loaded mesh: %s"
+                        % (v, ", ".join(parts)))
         for m in methods:
             for v in views:
                 rows.append(by_key[(m, v)])
