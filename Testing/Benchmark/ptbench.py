@@ -26,7 +26,7 @@ Writes results.csv, results.json, summary.md, charts (PNG) and the scene files
 Caches (prepared meshes as .vtu, reference images and method images as .npy)
 go to --cache-dir, never into the repository.
 
-Modes: quick (default, about 10 minutes on 2 cores), --full (hours), --tiny (the ctest
+Modes: quick (default, about 8.5 minutes on 2 cores), --full (hours), --tiny (the ctest
 smoke test: one small scene, 2 methods, 3 frames, 64x64). --separate-processes runs
 every scene, view and method in a worker and window of its own instead (the old design).
 A worker that dies (VTK's ZSweep aborts on some inputs) or runs past a method's timeout
