@@ -130,6 +130,11 @@ def star_dims(target):
     return best
 
 
+# Every orbit has at least this many frames (fewer only where fewer are asked
+# for, as in --tiny); the time cap (max_orbit_s) cuts it only after them.
+MIN_ORBIT_FRAMES = 10
+
+
 def mode_config(args):
     """What each mode runs: (scene, views) list, methods, scaling sizes, size, frames."""
     all_methods = list(METHODS)
@@ -153,7 +158,7 @@ def mode_config(args):
                    scaling=[10_000, 100_000, 500_000, 1_000_000],
                    scaling_methods=["classic-centroid", "exact-centroid", "vtk-pt"],
                    size=256, frames=10, max_orbit_s=8, hardest=2, timeout=180,
-                   max_tets={"vtk-zsweep": 100_000}, skip_views={("vtk-zsweep", "inside")},
+                   max_tets={"vtk-zsweep": 20_000}, skip_views={("vtk-zsweep", "inside")},
                    view_timeout={("vtk-zsweep", "inside"): 120},
                    paired_frames=20, paired_max_s=30)
     cfg["no_skip"] = args.no_skip
@@ -1082,7 +1087,7 @@ def describe_exit(rc):
 
 def worker_spec(scene, view, cfg, image_dir, **extra):
     spec = dict(scene=scene["name"], size=cfg["size"], frames=cfg["frames"],
-                min_frames=min(cfg["frames"], 3), max_orbit_s=cfg["max_orbit_s"],
+                min_frames=min(cfg["frames"], MIN_ORBIT_FRAMES), max_orbit_s=cfg["max_orbit_s"],
                 paired_max_s=cfg.get("paired_max_s", 2 * cfg["max_orbit_s"]),
                 mesh_path=scene["mesh_path"], views={view: scene["views"][view]},
                 image_dir=image_dir)
@@ -1803,7 +1808,7 @@ def main():
     ap.add_argument("--size", type=int, help="image width = height")
     ap.add_argument("--frames", type=int, help="orbit frames after the first")
     ap.add_argument("--max-orbit-seconds", type=float,
-                    help="stop a method's orbit after this long (at least 3 frames)")
+                    help="stop a method's orbit after this long (at least %d frames)" % MIN_ORBIT_FRAMES)
     ap.add_argument("--methods", help="comma-separated subset of: " + ", ".join(METHODS))
     ap.add_argument("--scenes", help="comma-separated scenes, each optionally scene:view+view")
     ap.add_argument("--scaling", help="comma-separated tetrahedra counts of the scaling series")
