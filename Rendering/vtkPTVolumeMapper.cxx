@@ -68,6 +68,11 @@ constexpr int FloatsPerVertex = 7;
 // 4 triangle slots; unused slots are collapsed onto one vertex.
 constexpr int VerticesPerTetrahedron = 5;
 constexpr int IndicesPerTetrahedron = 12;
+// The classic method decomposes and draws the cells in batches of this many
+// (in visibility order), so that its buffers stay the same size whatever
+// the mesh's: 188 bytes a cell, 49 MB a batch, and as much again in the
+// OpenGL driver's copy.
+constexpr vtkIdType CellsPerBatch = 1 << 18;
 }
 
 struct vtkPTVolumeMapper::Internals
@@ -101,8 +106,9 @@ struct vtkPTVolumeMapper::Internals
   std::vector<unsigned char> Outcode; // frustum planes a vertex lies outside of
   std::vector<vtkIdType> Order;  // back-to-front cell order (generic sorts)
   const vtkIdType* OrderPtr = nullptr;
-  std::vector<float> Vertices;
-  std::vector<std::uint32_t> Indices;
+  std::vector<float> Vertices;           // one batch of the classic method's
+  std::vector<std::uint32_t> Indices;    // triangles (CellsPerBatch cells)
+  double BatchDecomposeTime = 0;         // this frame's time decomposing batches
 
   // --- The exact method ---
   double Center[3] = { 0, 0, 0 };          // origin of the GPU's coordinates
@@ -587,16 +593,14 @@ bool vtkPTVolumeMapper::SortCells(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
-// Sections 2.2 to 2.5 for every tetrahedron, in visibility order: classify,
-// project, decompose around the thick point, integrate at the thick vertex.
-// Slot i of the buffers belongs to the i-th cell of the order, so drawing
-// the buffer in sequence composites back to front.
+// Section 2.3 for every point, once per frame: view coordinates, in front of
+// the eye or not, frustum outcode. The cells are decomposed afterwards, a
+// batch at a time, as they are drawn (DecomposeTetrahedra).
 void vtkPTVolumeMapper::ProjectTetrahedra(vtkRenderer* ren)
 {
   Internals& impl = *this->Impl;
   vtkUnstructuredGrid* tets = impl.Tetrahedra;
   const vtkIdType numPoints = tets->GetNumberOfPoints();
-  const vtkIdType numTets = tets->GetNumberOfCells();
 
   // Section 2.3: the view transform and the eye.
   const pt::ViewTransform view = CameraView(ren);
@@ -614,9 +618,33 @@ void vtkPTVolumeMapper::ProjectTetrahedra(vtkRenderer* ren)
       impl.Outcode[i] = view.Outcode(&impl.World[3 * i]);
     }
   });
+  this->ResetCellCounters();
+}
 
-  impl.Vertices.resize(static_cast<std::size_t>(numTets) * VerticesPerTetrahedron * FloatsPerVertex);
-  impl.Indices.resize(static_cast<std::size_t>(numTets) * IndicesPerTetrahedron);
+// The counts of the frame's cells, before a pass over them adds to them.
+void vtkPTVolumeMapper::ResetCellCounters()
+{
+  this->NumberOfTrianglesDrawn = 0;
+  this->NumberOfCellsOutsideView = 0;
+  this->NumberOfCellsBehindEye = 0;
+  this->NumberOfDegenerateCells = 0;
+  this->NumberOfTransparentCells = 0;
+}
+
+//------------------------------------------------------------------------------
+// Sections 2.2 to 2.5 for the cells in slots [first, last) of the visibility
+// order: classify, decompose around the thick point, integrate at the thick
+// vertex. Slot i of the batch's buffers belongs to the (first + i)-th cell
+// of the order, so drawing the buffers in sequence composites back to
+// front. Adds to the frame's counters.
+void vtkPTVolumeMapper::DecomposeTetrahedra(vtkRenderer* ren, vtkIdType first, vtkIdType last)
+{
+  Internals& impl = *this->Impl;
+  const pt::ViewTransform view = CameraView(ren);
+  const double* eye = view.GetEye();
+  const std::size_t batch = static_cast<std::size_t>(last - first);
+  impl.Vertices.resize(batch * VerticesPerTetrahedron * FloatsPerVertex);
+  impl.Indices.resize(batch * IndicesPerTetrahedron);
 
   std::atomic<vtkIdType> triangles(0), behindEye(0), degenerate(0), transparent(0), outside(0);
   const pt::IntegrationForm form =
@@ -624,7 +652,7 @@ void vtkPTVolumeMapper::ProjectTetrahedra(vtkRenderer* ren)
   const vtkIdType* order = impl.OrderPtr;
   const pt::TransferFunction& tf = impl.Transfer;
 
-  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
     vtkIdType localTriangles = 0, localBehind = 0, localDegenerate = 0, localTransparent = 0,
               localOutside = 0;
     double world[4][3], ndc[4][3], scalar[4];
@@ -632,9 +660,10 @@ void vtkPTVolumeMapper::ProjectTetrahedra(vtkRenderer* ren)
     {
       const vtkIdType cell = order[slot];
       const vtkIdType* pts = &impl.TetPoints[4 * cell];
-      float* vert = &impl.Vertices[static_cast<std::size_t>(slot) * VerticesPerTetrahedron * FloatsPerVertex];
-      std::uint32_t* idx = &impl.Indices[static_cast<std::size_t>(slot) * IndicesPerTetrahedron];
-      const std::uint32_t base = static_cast<std::uint32_t>(slot * VerticesPerTetrahedron);
+      const std::size_t local = static_cast<std::size_t>(slot - first);
+      float* vert = &impl.Vertices[local * VerticesPerTetrahedron * FloatsPerVertex];
+      std::uint32_t* idx = &impl.Indices[local * IndicesPerTetrahedron];
+      const std::uint32_t base = static_cast<std::uint32_t>(local * VerticesPerTetrahedron);
 
       bool inFront = true;
       for (int v = 0; v < 4; ++v)
@@ -764,11 +793,11 @@ void vtkPTVolumeMapper::ProjectTetrahedra(vtkRenderer* ren)
   }
   impl.Indices.resize(3 * kept);
 
-  this->NumberOfTrianglesDrawn = triangles;
-  this->NumberOfCellsOutsideView = outside;
-  this->NumberOfCellsBehindEye = behindEye;
-  this->NumberOfDegenerateCells = degenerate;
-  this->NumberOfTransparentCells = transparent;
+  this->NumberOfTrianglesDrawn += triangles;
+  this->NumberOfCellsOutsideView += outside;
+  this->NumberOfCellsBehindEye += behindEye;
+  this->NumberOfDegenerateCells += degenerate;
+  this->NumberOfTransparentCells += transparent;
 }
 
 //------------------------------------------------------------------------------
@@ -991,9 +1020,34 @@ bool vtkPTVolumeMapper::DrawClassic(vtkRenderer* ren)
     vtkErrorMacro("Could not compile the projected-tetrahedra shaders.");
     return false;
   }
-  impl.VAO->Bind();
-  impl.VBO->Upload(impl.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
-  impl.IBO->Upload(impl.Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+  // Decompose a batch, draw it, and on to the next, in visibility order;
+  // the time spent decomposing counts to the decompose stage.
+  this->ResetCellCounters();
+  const vtkIdType numTets = impl.Tetrahedra->GetNumberOfCells();
+  vtkNew<vtkTimerLog> decompose;
+  for (vtkIdType first = 0; first < numTets; first += CellsPerBatch)
+  {
+    decompose->StartTimer();
+    this->DecomposeTetrahedra(ren, first, std::min(numTets, first + CellsPerBatch));
+    decompose->StopTimer();
+    impl.BatchDecomposeTime += decompose->GetElapsedTime();
+    if (impl.Indices.empty())
+    {
+      continue;
+    }
+    impl.VAO->Bind();
+    impl.VBO->Upload(impl.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+    impl.IBO->Upload(impl.Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+    this->DrawBatch(program, abuffer);
+    glFlush(); // let the driver start on this batch (and free its storage) while the next is made
+  }
+  return true;
+}
+
+// One batch of the classic method's triangles, uploaded in VBO and IBO.
+void vtkPTVolumeMapper::DrawBatch(vtkShaderProgram* program, bool abuffer)
+{
+  Internals& impl = *this->Impl;
   if (impl.AttributesBoundFor != program)
   {
     impl.VAO->ReleaseGraphicsResources();
@@ -1013,7 +1067,6 @@ bool vtkPTVolumeMapper::DrawClassic(vtkRenderer* ren)
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(impl.Indices.size()), GL_UNSIGNED_INT, nullptr);
   impl.IBO->Release();
   impl.VAO->Release();
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -1633,10 +1686,14 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   stage->StopTimer();
   this->LastDecomposeTime = stage->GetElapsedTime();
 
+  // The classic method decomposes its cells batch by batch while drawing:
+  // that time counts to the decompose stage, not to the draw.
+  this->Impl->BatchDecomposeTime = 0.0;
   stage->StartTimer();
   this->DrawTriangles(ren);
   stage->StopTimer();
-  this->LastDrawTime = stage->GetElapsedTime();
+  this->LastDecomposeTime += this->Impl->BatchDecomposeTime;
+  this->LastDrawTime = stage->GetElapsedTime() - this->Impl->BatchDecomposeTime;
 
   total->StopTimer();
   this->LastRenderTime = total->GetElapsedTime();

@@ -51,6 +51,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkShaderProgram;
 class vtkVisibilitySort;
 
 class VTKPTRENDERING_EXPORT vtkPTVolumeMapper : public vtkUnstructuredGridVolumeMapper
@@ -256,6 +257,9 @@ protected:
   void UpdateWorldPoints(vtkVolume* vol);
   bool SortCells(vtkRenderer* ren, vtkVolume* vol);
   void ProjectTetrahedra(vtkRenderer* ren);
+  void DecomposeTetrahedra(vtkRenderer* ren, vtkIdType first, vtkIdType last);
+  void DrawBatch(vtkShaderProgram* program, bool abuffer);
+  void ResetCellCounters();
   void SelectExactPrimitives(vtkRenderer* ren);
   bool DrawTriangles(vtkRenderer* ren);
   bool DrawClassic(vtkRenderer* ren);
