@@ -68,10 +68,10 @@ constexpr int FloatsPerVertex = 7;
 // 4 triangle slots; unused slots are collapsed onto one vertex.
 constexpr int VerticesPerTetrahedron = 5;
 constexpr int IndicesPerTetrahedron = 12;
-// The classic method decomposes and draws the cells in batches of this many
-// (in visibility order), so that its buffers stay the same size whatever
-// the mesh's: 188 bytes a cell, 49 MB a batch, and as much again in the
-// OpenGL driver's copy.
+// Both methods make and draw the cells' primitives in batches of this many
+// cells (in visibility order), so that the per-frame buffers stay the same
+// size whatever the mesh's: classic 188 bytes a cell, 49 MB a batch, exact
+// about half that, and as much again in the OpenGL driver's copy.
 constexpr vtkIdType CellsPerBatch = 1 << 18;
 }
 
@@ -1083,7 +1083,9 @@ void vtkPTVolumeMapper::DrawBatch(vtkShaderProgram* program, bool abuffer)
 //   OpenGL clips in homogeneous coordinates: every ray through the cell
 //   leaves it through one back face, whether the eye is outside the cell or
 //   inside it (then all four faces are back faces).
-// Each vertex is 5 floats: clip coordinates and the cell's index.
+// Each vertex is 5 floats: clip coordinates and the cell's index. Here, per
+// point, what the cells' primitives are made of; SelectExactBatch makes
+// them, a batch of cells at a time, as DrawExact draws them.
 namespace
 {
 constexpr double CoverageMargin = 1.0 / 32.0; // pixels; snapping moves vertices 1/512
@@ -1094,10 +1096,8 @@ constexpr int ExactVertexFloats = 5;
 void vtkPTVolumeMapper::SelectExactPrimitives(vtkRenderer* ren)
 {
   Internals& impl = *this->Impl;
-  const vtkIdType numTets = impl.Tetrahedra->GetNumberOfCells();
   const vtkIdType numPoints = impl.Tetrahedra->GetNumberOfPoints();
   const pt::ViewTransform view = CameraView(ren);
-  const double* eye = view.GetEye();
   const double* worldToClip = view.GetWorldToClip();
   int width, height, x0, y0;
   ren->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
@@ -1128,6 +1128,20 @@ void vtkPTVolumeMapper::SelectExactPrimitives(vtkRenderer* ren)
       impl.Pixel[2 * i + 1] = 0.5 * (y + 1.0) * height;
     }
   });
+  this->ResetCellCounters();
+}
+
+//------------------------------------------------------------------------------
+// The exact method's primitives for the cells in slots [first, last) of the
+// visibility order (see SelectExactPrimitives), into ExactVertices; adds to
+// the frame's counters.
+void vtkPTVolumeMapper::SelectExactBatch(vtkRenderer* ren, vtkIdType first, vtkIdType last)
+{
+  Internals& impl = *this->Impl;
+  const pt::ViewTransform view = CameraView(ren);
+  const double* eye = view.GetEye();
+  int width, height, x0, y0;
+  ren->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
 
   // The primitives of the cell in slot `slot`: the number of vertices, and
   // the vertices themselves when out is given. Counted once, then written
@@ -1215,14 +1229,17 @@ void vtkPTVolumeMapper::SelectExactPrimitives(vtkRenderer* ren)
     return count;
   };
 
-  impl.ExactOffsets.resize(static_cast<std::size_t>(numTets) + 1);
+  // Offsets are local to the batch: slot first + i at ExactOffsets[i].
+  const vtkIdType batch = last - first;
+  impl.ExactOffsets.resize(static_cast<std::size_t>(batch) + 1);
   std::atomic<vtkIdType> degenerate(0), transparent(0), outside(0);
-  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
     vtkIdType counts[4] = { 0, 0, 0, 0 };
     for (vtkIdType slot = begin; slot < end; ++slot)
     {
       int skip;
-      impl.ExactOffsets[slot + 1] = static_cast<std::size_t>(cellPrimitives(slot, nullptr, skip));
+      impl.ExactOffsets[slot - first + 1] =
+        static_cast<std::size_t>(cellPrimitives(slot, nullptr, skip));
       ++counts[skip];
     }
     transparent += counts[TRANSPARENT_CELL];
@@ -1230,27 +1247,27 @@ void vtkPTVolumeMapper::SelectExactPrimitives(vtkRenderer* ren)
     degenerate += counts[FLAT_CELL];
   });
   impl.ExactOffsets[0] = 0;
-  for (vtkIdType slot = 0; slot < numTets; ++slot)
+  for (vtkIdType i = 0; i < batch; ++i)
   {
-    impl.ExactOffsets[slot + 1] += impl.ExactOffsets[slot];
+    impl.ExactOffsets[i + 1] += impl.ExactOffsets[i];
   }
-  const std::size_t vertices = impl.ExactOffsets[numTets];
+  const std::size_t vertices = impl.ExactOffsets[batch];
   impl.ExactVertices.resize(ExactVertexFloats * vertices);
-  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType slot = begin; slot < end; ++slot)
     {
-      if (impl.ExactOffsets[slot + 1] > impl.ExactOffsets[slot])
+      const std::size_t offset = impl.ExactOffsets[slot - first];
+      if (impl.ExactOffsets[slot - first + 1] > offset)
       {
         int skip;
-        cellPrimitives(slot, &impl.ExactVertices[ExactVertexFloats * impl.ExactOffsets[slot]], skip);
+        cellPrimitives(slot, &impl.ExactVertices[ExactVertexFloats * offset], skip);
       }
     }
   });
-  this->NumberOfTrianglesDrawn = static_cast<vtkIdType>(vertices / 3);
-  this->NumberOfDegenerateCells = degenerate;
-  this->NumberOfCellsBehindEye = 0;
-  this->NumberOfTransparentCells = transparent;
-  this->NumberOfCellsOutsideView = outside;
+  this->NumberOfTrianglesDrawn += static_cast<vtkIdType>(vertices / 3);
+  this->NumberOfDegenerateCells += degenerate;
+  this->NumberOfTransparentCells += transparent;
+  this->NumberOfCellsOutsideView += outside;
 }
 
 //------------------------------------------------------------------------------
@@ -1379,11 +1396,6 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
       VTK_FLOAT, impl.TransferValueBuffer);
     impl.ExactTransferBuiltFrom = impl.ColorsBuiltFrom;
   }
-  if (impl.ExactVertices.empty())
-  {
-    return true;
-  }
-
   const bool abuffer =
     this->LastOrderingUsed == ORDERING_ORDER_INDEPENDENT && !this->LastFrameFellBack;
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
@@ -1392,19 +1404,6 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
   {
     vtkErrorMacro("Could not compile the exact method's shaders.");
     return false;
-  }
-  impl.ExactVertexBuffer->Upload(impl.ExactVertices, vtkOpenGLBufferObject::ArrayBuffer);
-  impl.ExactVAO->Bind();
-  if (impl.ExactAttributesBoundFor != program)
-  {
-    impl.ExactVAO->ReleaseGraphicsResources();
-    impl.ExactVAO->Bind();
-    const int stride = ExactVertexFloats * sizeof(float);
-    impl.ExactVAO->AddAttributeArray(
-      program, impl.ExactVertexBuffer, "clipPosition", 0, stride, VTK_FLOAT, 4, false);
-    impl.ExactVAO->AddAttributeArray(
-      program, impl.ExactVertexBuffer, "cellIndex", 4 * sizeof(float), stride, VTK_FLOAT, 1, false);
-    impl.ExactAttributesBoundFor = program;
   }
 
   // Camera, relative to the mesh centre.
@@ -1492,8 +1491,38 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
     program->SetUniformi("abufferWidth", impl.BufferSize[0]);
     glUniform1ui(program->FindUniform("abufferCapacity"), static_cast<GLuint>(impl.ABufferCapacity));
   }
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impl.ExactVertices.size() / ExactVertexFloats));
-  impl.ExactVAO->Release();
+  // Select a batch of cells' primitives, draw it, and on to the next, in
+  // visibility order; the selection time counts to the decompose stage.
+  this->ResetCellCounters();
+  const vtkIdType numTets = impl.Tetrahedra->GetNumberOfCells();
+  vtkNew<vtkTimerLog> select;
+  for (vtkIdType first = 0; first < numTets; first += CellsPerBatch)
+  {
+    select->StartTimer();
+    this->SelectExactBatch(ren, first, std::min(numTets, first + CellsPerBatch));
+    select->StopTimer();
+    impl.BatchDecomposeTime += select->GetElapsedTime();
+    if (impl.ExactVertices.empty())
+    {
+      continue;
+    }
+    impl.ExactVertexBuffer->Upload(impl.ExactVertices, vtkOpenGLBufferObject::ArrayBuffer);
+    impl.ExactVAO->Bind();
+    if (impl.ExactAttributesBoundFor != program)
+    {
+      impl.ExactVAO->ReleaseGraphicsResources();
+      impl.ExactVAO->Bind();
+      const int stride = ExactVertexFloats * sizeof(float);
+      impl.ExactVAO->AddAttributeArray(
+        program, impl.ExactVertexBuffer, "clipPosition", 0, stride, VTK_FLOAT, 4, false);
+      impl.ExactVAO->AddAttributeArray(
+        program, impl.ExactVertexBuffer, "cellIndex", 4 * sizeof(float), stride, VTK_FLOAT, 1, false);
+      impl.ExactAttributesBoundFor = program;
+    }
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impl.ExactVertices.size() / ExactVertexFloats));
+    impl.ExactVAO->Release();
+    glFlush(); // let the driver start on this batch while the next is made
+  }
 
   impl.SceneDepth->Deactivate();
   impl.TransferValueTexture->Deactivate();

@@ -261,6 +261,7 @@ protected:
   void DrawBatch(vtkShaderProgram* program, bool abuffer);
   void ResetCellCounters();
   void SelectExactPrimitives(vtkRenderer* ren);
+  void SelectExactBatch(vtkRenderer* ren, vtkIdType first, vtkIdType last);
   bool DrawTriangles(vtkRenderer* ren);
   bool DrawClassic(vtkRenderer* ren);
   bool DrawExact(vtkRenderer* ren);
