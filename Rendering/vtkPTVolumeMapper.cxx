@@ -73,6 +73,29 @@ constexpr int IndicesPerTetrahedron = 12;
 // size whatever the mesh's: classic 188 bytes a cell, 49 MB a batch, exact
 // about half that, and as much again in the OpenGL driver's copy.
 constexpr vtkIdType CellsPerBatch = 1 << 18;
+
+// The frame's cells a batch at a time, in visibility order: make(first,
+// last) fills the buffers with the primitives of slots [first, last) and
+// says whether there is anything to draw; draw() draws them, and the driver
+// is let start on them while the next batch is made. Making counts to
+// makeTime (the decompose stage).
+template <typename Make, typename Draw>
+void InBatches(vtkIdType numCells, double& makeTime, Make make, Draw draw)
+{
+  vtkNew<vtkTimerLog> timer;
+  for (vtkIdType first = 0; first < numCells; first += CellsPerBatch)
+  {
+    timer->StartTimer();
+    const bool any = make(first, std::min(numCells, first + CellsPerBatch));
+    timer->StopTimer();
+    makeTime += timer->GetElapsedTime();
+    if (any)
+    {
+      draw();
+      glFlush();
+    }
+  }
+}
 }
 
 struct vtkPTVolumeMapper::Internals
@@ -1020,27 +1043,19 @@ bool vtkPTVolumeMapper::DrawClassic(vtkRenderer* ren)
     vtkErrorMacro("Could not compile the projected-tetrahedra shaders.");
     return false;
   }
-  // Decompose a batch, draw it, and on to the next, in visibility order;
-  // the time spent decomposing counts to the decompose stage.
   this->ResetCellCounters();
-  const vtkIdType numTets = impl.Tetrahedra->GetNumberOfCells();
-  vtkNew<vtkTimerLog> decompose;
-  for (vtkIdType first = 0; first < numTets; first += CellsPerBatch)
-  {
-    decompose->StartTimer();
-    this->DecomposeTetrahedra(ren, first, std::min(numTets, first + CellsPerBatch));
-    decompose->StopTimer();
-    impl.BatchDecomposeTime += decompose->GetElapsedTime();
-    if (impl.Indices.empty())
-    {
-      continue;
-    }
-    impl.VAO->Bind();
-    impl.VBO->Upload(impl.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
-    impl.IBO->Upload(impl.Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
-    this->DrawBatch(program, abuffer);
-    glFlush(); // let the driver start on this batch (and free its storage) while the next is made
-  }
+  InBatches(
+    impl.Tetrahedra->GetNumberOfCells(), impl.BatchDecomposeTime,
+    [&](vtkIdType first, vtkIdType last) {
+      this->DecomposeTetrahedra(ren, first, last);
+      return !impl.Indices.empty();
+    },
+    [&]() {
+      impl.VAO->Bind();
+      impl.VBO->Upload(impl.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+      impl.IBO->Upload(impl.Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+      this->DrawBatch(program, abuffer);
+    });
   return true;
 }
 
@@ -1491,38 +1506,31 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
     program->SetUniformi("abufferWidth", impl.BufferSize[0]);
     glUniform1ui(program->FindUniform("abufferCapacity"), static_cast<GLuint>(impl.ABufferCapacity));
   }
-  // Select a batch of cells' primitives, draw it, and on to the next, in
-  // visibility order; the selection time counts to the decompose stage.
   this->ResetCellCounters();
-  const vtkIdType numTets = impl.Tetrahedra->GetNumberOfCells();
-  vtkNew<vtkTimerLog> select;
-  for (vtkIdType first = 0; first < numTets; first += CellsPerBatch)
-  {
-    select->StartTimer();
-    this->SelectExactBatch(ren, first, std::min(numTets, first + CellsPerBatch));
-    select->StopTimer();
-    impl.BatchDecomposeTime += select->GetElapsedTime();
-    if (impl.ExactVertices.empty())
-    {
-      continue;
-    }
-    impl.ExactVertexBuffer->Upload(impl.ExactVertices, vtkOpenGLBufferObject::ArrayBuffer);
-    impl.ExactVAO->Bind();
-    if (impl.ExactAttributesBoundFor != program)
-    {
-      impl.ExactVAO->ReleaseGraphicsResources();
+  InBatches(
+    impl.Tetrahedra->GetNumberOfCells(), impl.BatchDecomposeTime,
+    [&](vtkIdType first, vtkIdType last) {
+      this->SelectExactBatch(ren, first, last);
+      return !impl.ExactVertices.empty();
+    },
+    [&]() {
+      impl.ExactVertexBuffer->Upload(impl.ExactVertices, vtkOpenGLBufferObject::ArrayBuffer);
       impl.ExactVAO->Bind();
-      const int stride = ExactVertexFloats * sizeof(float);
-      impl.ExactVAO->AddAttributeArray(
-        program, impl.ExactVertexBuffer, "clipPosition", 0, stride, VTK_FLOAT, 4, false);
-      impl.ExactVAO->AddAttributeArray(
-        program, impl.ExactVertexBuffer, "cellIndex", 4 * sizeof(float), stride, VTK_FLOAT, 1, false);
-      impl.ExactAttributesBoundFor = program;
-    }
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(impl.ExactVertices.size() / ExactVertexFloats));
-    impl.ExactVAO->Release();
-    glFlush(); // let the driver start on this batch while the next is made
-  }
+      if (impl.ExactAttributesBoundFor != program)
+      {
+        impl.ExactVAO->ReleaseGraphicsResources();
+        impl.ExactVAO->Bind();
+        const int stride = ExactVertexFloats * sizeof(float);
+        impl.ExactVAO->AddAttributeArray(
+          program, impl.ExactVertexBuffer, "clipPosition", 0, stride, VTK_FLOAT, 4, false);
+        impl.ExactVAO->AddAttributeArray(program, impl.ExactVertexBuffer, "cellIndex",
+          4 * sizeof(float), stride, VTK_FLOAT, 1, false);
+        impl.ExactAttributesBoundFor = program;
+      }
+      glDrawArrays(
+        GL_TRIANGLES, 0, static_cast<GLsizei>(impl.ExactVertices.size() / ExactVertexFloats));
+      impl.ExactVAO->Release();
+    });
 
   impl.SceneDepth->Deactivate();
   impl.TransferValueTexture->Deactivate();
