@@ -559,33 +559,7 @@ bool ReferenceMesh::Validate(std::string& error) const
 void SegmentIntegrator::SetTransferFunction(const TransferFunction& tf)
 {
   this->TF = tf;
-  this->UpperOpacity =
-    tf.GetOpacityModel() == OpacityModel::Vtk ? TransferFunction::MaximumOpacity : 1.0;
-  std::vector<double> splits = tf.GetColorScalars();
-  const std::vector<double>& os = tf.GetOpacityScalars();
-  splits.insert(splits.end(), os.begin(), os.end());
-  // Where the linear opacity crosses a clamp (0 or the upper bound), the
-  // extinction has a kink: split there as well.
-  for (std::size_t i = 0; i + 1 < os.size(); ++i)
-  {
-    const double a0 = tf.Opacity(os[i]);
-    const double a1 = tf.Opacity(os[i + 1]);
-    for (double level : { 0.0, this->UpperOpacity })
-    {
-      if ((a0 - level) * (a1 - level) < 0.0)
-      {
-        splits.push_back(os[i] + (os[i + 1] - os[i]) * (level - a0) / (a1 - a0));
-      }
-    }
-  }
-  std::sort(splits.begin(), splits.end());
-  splits.erase(std::unique(splits.begin(), splits.end()), splits.end());
-  this->Splits = splits;
-}
-
-double SegmentIntegrator::ClampedOpacity(double s) const
-{
-  return std::min(std::max(this->TF.Opacity(s), 0.0), this->UpperOpacity);
+  this->Splits = tf.LinearPieceBreaks();
 }
 
 void SegmentIntegrator::IntegratePiece(
@@ -597,8 +571,8 @@ void SegmentIntegrator::IntegratePiece(
   {
     return;
   }
-  const double a0 = this->ClampedOpacity(s0);
-  const double a1 = this->ClampedOpacity(s1);
+  const double a0 = this->TF.ClampedOpacity(s0);
+  const double a1 = this->TF.ClampedOpacity(s1);
   if (a0 <= 0.0 && a1 <= 0.0)
   {
     return;

@@ -178,12 +178,10 @@ public:
   void IntegratePiece(double length, double s0, double s1, double rgb[3], double& transmittance) const;
 
 private:
-  double ClampedOpacity(double s) const;
 
   TransferFunction TF;
   std::vector<double> Splits;
   double Tolerance = 1e-8;
-  double UpperOpacity = TransferFunction::MaximumOpacity;
 };
 
 /// Counts from the last Render().

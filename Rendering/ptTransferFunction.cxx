@@ -225,6 +225,40 @@ double TransferFunction::MaximumOpacityOver(double s0, double s1) const
   return result;
 }
 
+double TransferFunction::GetUpperOpacity() const
+{
+  return this->Model == OpacityModel::Vtk ? MaximumOpacity : 1.0;
+}
+
+double TransferFunction::ClampedOpacity(double s) const
+{
+  return std::min(std::max(this->Opacity(s), 0.0), this->GetUpperOpacity());
+}
+
+std::vector<double> TransferFunction::LinearPieceBreaks() const
+{
+  std::vector<double> breaks = this->ColorS;
+  breaks.insert(breaks.end(), this->OpacityS.begin(), this->OpacityS.end());
+  const double upper = this->GetUpperOpacity();
+  for (std::size_t i = 0; i + 1 < this->OpacityS.size(); ++i)
+  {
+    const double s0 = this->OpacityS[i];
+    const double s1 = this->OpacityS[i + 1];
+    const double a0 = this->Opacity(s0);
+    const double a1 = this->Opacity(s1);
+    for (double level : { 0.0, upper })
+    {
+      if ((a0 - level) * (a1 - level) < 0.0)
+      {
+        breaks.push_back(s0 + (s1 - s0) * (level - a0) / (a1 - a0));
+      }
+    }
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  return breaks;
+}
+
 double TransferFunction::Extinction(double s) const
 {
   const double a = std::min(std::max(this->Opacity(s), 0.0), 1.0);

@@ -62,6 +62,19 @@ public:
    */
   double MaximumOpacityOver(double s0, double s1) const;
 
+  /// The highest opacity integrated: MaximumOpacity under OpacityModel::Vtk
+  /// (an opacity of 1 is infinite extinction there), 1 under LinearTau.
+  double GetUpperOpacity() const;
+  /// Opacity(s) clamped to [0, GetUpperOpacity()]: what exact integration uses.
+  double ClampedOpacity(double s) const;
+  /**
+   * Where a segment must be split for exact integration: the colour and
+   * opacity control points, and the scalars where the linear opacity
+   * crosses 0 or GetUpperOpacity() (the clamp's kinks); sorted, no repeats.
+   * Between consecutive ones colour and clamped opacity are both linear.
+   */
+  std::vector<double> LinearPieceBreaks() const;
+
   const std::vector<double>& GetColorScalars() const { return this->ColorS; }
   const std::vector<double>& GetOpacityScalars() const { return this->OpacityS; }
 

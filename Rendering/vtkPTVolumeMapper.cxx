@@ -1361,34 +1361,15 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
     impl.ExactUploaded = true;
   }
 
-  // The transfer function's control points: the union of the colour and
-  // opacity points, with both functions evaluated there, so that it is
-  // exactly piecewise linear between consecutive points. Under VTK's
-  // opacity model an opacity of 1 is infinite extinction: opacities are
-  // clamped to MaximumOpacity (as the reference does), with a control point
-  // added where the opacity crosses that level, so that the clamped
-  // function stays linear between points.
+  // The transfer function's control points, where the reference splits its
+  // segments too (pt::TransferFunction::LinearPieceBreaks), with colour and
+  // clamped opacity evaluated there: exactly piecewise linear between
+  // consecutive points. (Under VTK's opacity model an opacity of 1 is
+  // infinite extinction; the clamp keeps it finite, as the reference does.)
   if (impl.ExactTransferBuiltFrom != impl.ColorsBuiltFrom)
   {
     const pt::TransferFunction& tf = impl.Transfer;
-    const double upper = tf.GetOpacityModel() == pt::OpacityModel::Vtk
-      ? pt::TransferFunction::MaximumOpacity
-      : 1.0;
-    std::vector<double> nodes = tf.GetColorScalars();
-    const std::vector<double>& opacityNodes = tf.GetOpacityScalars();
-    nodes.insert(nodes.end(), opacityNodes.begin(), opacityNodes.end());
-    for (std::size_t i = 0; i + 1 < opacityNodes.size(); ++i)
-    {
-      const double a0 = tf.Opacity(opacityNodes[i]);
-      const double a1 = tf.Opacity(opacityNodes[i + 1]);
-      if ((a0 - upper) * (a1 - upper) < 0.0)
-      {
-        nodes.push_back(
-          opacityNodes[i] + (opacityNodes[i + 1] - opacityNodes[i]) * (upper - a0) / (a1 - a0));
-      }
-    }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const std::vector<double> nodes = tf.LinearPieceBreaks();
     impl.TransferScalars.clear();
     impl.TransferValues.clear();
     for (double x : nodes)
@@ -1399,7 +1380,7 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
       impl.TransferValues.push_back(static_cast<float>(rgb[0]));
       impl.TransferValues.push_back(static_cast<float>(rgb[1]));
       impl.TransferValues.push_back(static_cast<float>(rgb[2]));
-      impl.TransferValues.push_back(static_cast<float>(std::min(tf.Opacity(x), upper)));
+      impl.TransferValues.push_back(static_cast<float>(tf.ClampedOpacity(x)));
     }
     impl.TransferScalarBuffer->Upload(impl.TransferScalars, vtkOpenGLBufferObject::TextureBuffer);
     impl.TransferScalarTexture->SetContext(renWin);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 int main()
 {
@@ -37,6 +38,31 @@ int main()
   PT_NEAR(tf.MaximumOpacityOver(0.9, 0.1), 0.5, 0.0);
   PT_NEAR(tf.MaximumOpacityOver(0.6, 0.9), 0.45, 1e-15);
   PT_NEAR(tf.MaximumOpacityOver(-2.0, -1.0), 0.0, 0.0);
+
+  // Where exact integration splits a segment: the control points of both
+  // functions, plus where the opacity crosses the clamp (opacity 1 is
+  // infinite extinction under VTK's model: clamped at MaximumOpacity).
+  pt::TransferFunction opaque;
+  opaque.SetColorPoints({ 0.0, 0.3, 1.0 }, { { 0, 0, 0 }, { 1, 1, 1 }, { 1, 0, 0 } });
+  opaque.SetOpacityPoints({ 0.0, 0.5, 1.0 }, { 0.0, 1.0, 1.0 });
+  const double upper = pt::TransferFunction::MaximumOpacity;
+  PT_NEAR(opaque.GetUpperOpacity(), upper, 0.0);
+  PT_NEAR(opaque.ClampedOpacity(0.75), upper, 0.0);
+  PT_NEAR(opaque.ClampedOpacity(0.25), 0.5, 1e-15);
+  std::vector<double> breaks = opaque.LinearPieceBreaks();
+  PT_CHECK(breaks.size() == 5);
+  if (breaks.size() == 5)
+  {
+    PT_NEAR(breaks[0], 0.0, 0.0);
+    PT_NEAR(breaks[1], 0.3, 0.0);
+    PT_NEAR(breaks[2], 0.5 * upper, 1e-15); // the opacity reaches the clamp
+    PT_NEAR(breaks[3], 0.5, 0.0);
+    PT_NEAR(breaks[4], 1.0, 0.0);
+  }
+  // Under the linear-tau model opacity 1 is finite extinction: no clamp, no extra point.
+  opaque.SetOpacityModel(pt::OpacityModel::LinearTau);
+  PT_NEAR(opaque.ClampedOpacity(0.75), 1.0, 0.0);
+  PT_CHECK(opaque.LinearPieceBreaks().size() == 4);
 
   // Model "vtk": a slab of thickness d of opacity a: tau = -ln(1 - a) / d.
   tf.SetOpacityModel(pt::OpacityModel::Vtk);
