@@ -1,6 +1,7 @@
 # Tests, run by ctest under Xvfb (README's test command). Each area has its
 # own folder; data from ../shared/data (or $PT_DATA_DIR) is used from there
 # and tests that need it skip with a clear message when it is absent.
+set(PT_TESTING_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(PT_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Baseline")
 set(PT_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${PT_TEST_OUTPUT_DIR}")
@@ -18,6 +19,7 @@ function (pt_add_cxx_test)
   cmake_parse_arguments(arg "EXECUTABLE_ONLY" "NAME" "SOURCES;LIBS;ARGS;LABELS" ${ARGN})
   add_executable(${arg_NAME} ${arg_SOURCES})
   target_link_libraries(${arg_NAME} PRIVATE PT::Rendering PT::Filters ${arg_LIBS})
+  target_include_directories(${arg_NAME} PRIVATE "${PT_TESTING_SOURCE_DIR}") # ptTestSupport.h
   if (arg_LIBS)
     vtk_module_autoinit(TARGETS ${arg_NAME} MODULES ${arg_LIBS})
   endif ()

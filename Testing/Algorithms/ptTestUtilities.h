@@ -2,17 +2,13 @@
 #ifndef ptTestUtilities_h
 #define ptTestUtilities_h
 
+#include "ptTestSupport.h" // Failures
+
 #include <cmath>
 #include <cstdio>
 
 namespace pttest
 {
-inline int& Failures()
-{
-  static int failures = 0;
-  return failures;
-}
-
 inline void Check(bool ok, const char* what, int line)
 {
   if (!ok)

@@ -3,11 +3,11 @@
 #ifndef ptFilterTestUtilities_h
 #define ptFilterTestUtilities_h
 
-#include "vtkCallbackCommand.h"
+#include "ptTestSupport.h" // Check, ExitCode, EventCounter
+
 #include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
-#include "vtkCommand.h"
 #include "vtkDataSet.h"
 #include "vtkExecutive.h"
 #include "vtkGenericCell.h"
@@ -21,7 +21,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <map>
 #include <set>
@@ -30,76 +29,6 @@
 
 namespace pttest
 {
-
-inline int& Failures()
-{
-  static int failures = 0;
-  return failures;
-}
-
-/// Records a failed check (and prints it); the tests return EXIT_FAILURE
-/// when any check failed.
-inline bool Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::printf("FAILED: %s\n", what.c_str());
-    ++Failures();
-  }
-  return ok;
-}
-
-inline int ExitCode()
-{
-  if (Failures())
-  {
-    std::printf("%d check(s) failed\n", Failures());
-    return EXIT_FAILURE;
-  }
-  std::printf("all checks passed\n");
-  return EXIT_SUCCESS;
-}
-
-/// Counts events of one kind on an object (warnings, errors, progress).
-/// Observing also keeps VTK from printing those messages.
-class EventCounter
-{
-public:
-  EventCounter(vtkObject* object, unsigned long event)
-    : Object(object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(&EventCounter::Handle);
-    this->Tag = object->AddObserver(event, this->Callback);
-  }
-  ~EventCounter() { this->Object->RemoveObserver(this->Tag); }
-  int Count = 0;
-  std::vector<double> Progress; // the values of ProgressEvent calls
-  std::string LastMessage;
-  std::function<void()> OnEvent;
-
-private:
-  static void Handle(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto self = static_cast<EventCounter*>(clientData);
-    ++self->Count;
-    if (event == vtkCommand::ProgressEvent && callData)
-    {
-      self->Progress.push_back(*static_cast<double*>(callData));
-    }
-    else if (callData)
-    {
-      self->LastMessage = static_cast<const char*>(callData);
-    }
-    if (self->OnEvent)
-    {
-      self->OnEvent();
-    }
-  }
-  vtkObject* Object;
-  unsigned long Tag = 0;
-  vtkNew<vtkCallbackCommand> Callback;
-};
 
 inline double SignedVolume(const double a[3], const double b[3], const double c[3], const double d[3])
 {

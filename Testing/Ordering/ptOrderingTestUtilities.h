@@ -6,14 +6,14 @@
 #ifndef ptOrderingTestUtilities_h
 #define ptOrderingTestUtilities_h
 
+#include "ptTestSupport.h" // Check, ExitCode, EventCounter
+
 #include "ptVisibilityGraph.h"
 #include "vtkPTTetrahedralize.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
-#include "vtkCommand.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
@@ -32,9 +32,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -42,75 +41,16 @@
 namespace ptorder
 {
 
-inline int& Failures()
-{
-  static int failures = 0;
-  return failures;
-}
-
-/// Records a failed check (and prints it).
-inline bool Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::printf("FAILED: %s\n", what.c_str());
-    ++Failures();
-  }
-  return ok;
-}
-
-inline int ExitCode()
-{
-  if (Failures())
-  {
-    std::printf("%d check(s) failed\n", Failures());
-    return EXIT_FAILURE;
-  }
-  std::printf("all checks passed\n");
-  return EXIT_SUCCESS;
-}
+using pttest::Check;
+using pttest::EventCounter;
+using pttest::ExitCode;
+using pttest::Failures;
 
 /// Threads for vtkSMPTools (Debian's VTK defaults to Sequential).
 inline void UseThreads()
 {
   vtkSMPTools::SetBackend("STDThread");
 }
-
-/// Counts events of one kind on an object; observing also keeps VTK from
-/// printing the messages.
-class EventCounter
-{
-public:
-  EventCounter(vtkObject* object, unsigned long event)
-    : Object(object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(&EventCounter::Handle);
-    this->Tag = object->AddObserver(event, this->Callback);
-  }
-  ~EventCounter() { this->Object->RemoveObserver(this->Tag); }
-  int Count = 0;
-  std::vector<double> Progress;
-  std::string LastMessage;
-
-private:
-  static void Handle(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto self = static_cast<EventCounter*>(clientData);
-    ++self->Count;
-    if (event == vtkCommand::ProgressEvent && callData)
-    {
-      self->Progress.push_back(*static_cast<double*>(callData));
-    }
-    else if (callData)
-    {
-      self->LastMessage = static_cast<const char*>(callData);
-    }
-  }
-  vtkObject* Object;
-  unsigned long Tag = 0;
-  vtkNew<vtkCallbackCommand> Callback;
-};
 
 /// A tetrahedral mesh with plain copies for the checker.
 struct Mesh
