@@ -61,6 +61,13 @@ public:
     this->Tag = object->AddObserver(event, this->Callback);
   }
   ~EventCounter() { this->Object->RemoveObserver(this->Tag); }
+  /// Forget what was counted so far.
+  void Reset()
+  {
+    this->Count = 0;
+    this->Progress.clear();
+    this->LastMessage.clear();
+  }
   int Count = 0;
   std::vector<double> Progress; // the values of ProgressEvent calls
   std::string LastMessage;

@@ -6,7 +6,6 @@
 #include "ptReferenceRenderer.h"
 #include "vtkPTReferenceRenderer.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
@@ -27,19 +26,6 @@
 
 namespace
 {
-struct ErrorLog
-{
-  int Count = 0;
-  std::string Last;
-};
-
-void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-  auto* log = static_cast<ErrorLog*>(clientData);
-  ++log->Count;
-  log->Last = callData ? static_cast<const char*>(callData) : "";
-}
-
 // One tetrahedron in the upper half of the view (y > 0), scalars "f".
 vtkNew<vtkUnstructuredGrid> MakeGrid(bool hexahedron = false)
 {
@@ -90,11 +76,7 @@ void MakeProperty(vtkVolumeProperty* property)
 int main()
 {
   vtkNew<vtkPTReferenceRenderer> ref;
-  ErrorLog log;
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetCallback(OnError);
-  observer->SetClientData(&log);
-  ref->AddObserver(vtkCommand::ErrorEvent, observer);
+  pttest::EventCounter log(ref, vtkCommand::ErrorEvent);
 
   vtkNew<vtkVolumeProperty> property;
   MakeProperty(property);
@@ -117,14 +99,14 @@ int main()
   auto grid = MakeGrid();
   ref->SetInputData(grid);
   ref->SetScalarArrayName("nope");
-  log = ErrorLog();
+  log.Reset();
   PT_CHECK(ref->Render() == 0);
-  PT_CHECK(log.Count == 1 && log.Last.find("No scalars") != std::string::npos &&
-    log.Last.find("nope") != std::string::npos);
+  PT_CHECK(log.Count == 1 && log.LastMessage.find("No scalars") != std::string::npos &&
+    log.LastMessage.find("nope") != std::string::npos);
   ref->SetScalarArrayName(nullptr);
-  log = ErrorLog();
+  log.Reset();
   PT_CHECK(ref->Render() == 0);
-  PT_CHECK(log.Count == 1 && log.Last.find("active point scalars") != std::string::npos);
+  PT_CHECK(log.Count == 1 && log.LastMessage.find("active point scalars") != std::string::npos);
 
   // Cell scalars.
   auto cellGrid = MakeGrid();
@@ -134,31 +116,31 @@ int main()
   cellGrid->GetCellData()->AddArray(cf);
   ref->SetInputData(cellGrid);
   ref->SetScalarArrayName("cf");
-  log = ErrorLog();
+  log.Reset();
   PT_CHECK(ref->Render() == 0);
-  PT_CHECK(log.Count == 1 && log.Last.find("cell data") != std::string::npos &&
-    log.Last.find("vtkCellDataToPointData") != std::string::npos);
+  PT_CHECK(log.Count == 1 && log.LastMessage.find("cell data") != std::string::npos &&
+    log.LastMessage.find("vtkCellDataToPointData") != std::string::npos);
 
   // Non-tetrahedral cells.
   auto hexGrid = MakeGrid(true);
   ref->SetInputData(hexGrid);
   ref->SetScalarArrayName("f");
-  log = ErrorLog();
+  log.Reset();
   PT_CHECK(ref->Render() == 0);
-  PT_CHECK(log.Count == 1 && log.Last.find("vtkPTTetrahedralize") != std::string::npos);
-  std::printf("error messages look like: %s\n", log.Last.substr(log.Last.find(':') + 1).c_str());
+  PT_CHECK(log.Count == 1 && log.LastMessage.find("vtkPTTetrahedralize") != std::string::npos);
+  std::printf("error messages look like: %s\n", log.LastMessage.substr(log.LastMessage.find(':') + 1).c_str());
 
   // A component out of range.
   ref->SetInputData(grid);
   ref->SetScalarComponent(1);
-  log = ErrorLog();
+  log.Reset();
   PT_CHECK(ref->Render() == 0);
   PT_CHECK(log.Count == 1);
   ref->SetScalarComponent(0);
 
   // Unsupported camera features are refused, not ignored.
   camera->SetWindowCenter(0.1, 0.0);
-  log = ErrorLog();
+  log.Reset();
   PT_CHECK(ref->Render() == 0);
   PT_CHECK(log.Count == 1);
   camera->SetWindowCenter(0.0, 0.0);
@@ -168,7 +150,7 @@ int main()
          vtkPTReferenceRenderer::OPACITY_MODEL_LINEAR_TAU })
   {
     ref->SetOpacityModel(model);
-    log = ErrorLog();
+    log.Reset();
     PT_CHECK(ref->Render() == 1);
     PT_CHECK(log.Count == 0);
     vtkFloatArray* image = ref->GetImage();

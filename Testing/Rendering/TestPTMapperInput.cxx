@@ -1,7 +1,8 @@
 // Bad and unusual input reaches the user as a clear error through VTK's
 // error mechanism (ErrorEvent), never a crash or a silently wrong image, and
 // the input is never modified.
-#include "vtkCallbackCommand.h"
+#include "ptTestSupport.h"
+
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
@@ -36,19 +37,6 @@ int Failures = 0;
     }                                                                                              \
   } while (0)
 
-struct ErrorLog
-{
-  int Count = 0;
-  std::string Last;
-};
-
-void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-  auto* log = static_cast<ErrorLog*>(clientData);
-  ++log->Count;
-  log->Last = callData ? static_cast<const char*>(callData) : "";
-}
-
 struct Scene
 {
   vtkNew<vtkPTVolumeMapper> Mapper;
@@ -56,8 +44,7 @@ struct Scene
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkCallbackCommand> Observer;
-  ErrorLog Log;
+  pttest::EventCounter Log{ this->Mapper, vtkCommand::ErrorEvent };
 
   Scene()
   {
@@ -76,14 +63,11 @@ struct Scene
     this->Window->SetOffScreenRendering(1);
     this->Window->SetSize(120, 100);
     this->Window->AddRenderer(this->Renderer);
-    this->Observer->SetCallback(OnError);
-    this->Observer->SetClientData(&this->Log);
-    this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Observer);
   }
 
   void Render(vtkDataSet* input)
   {
-    this->Log = ErrorLog();
+    this->Log.Reset();
     this->Mapper->SetInputData(input);
     this->Renderer->ResetCamera();
     this->Window->Render();
@@ -131,10 +115,10 @@ int main()
   }
   scene.Mapper->SetScalarModeToUseCellData();
   scene.Render(cellOnly);
-  std::printf("cell scalars: %d error(s): %s\n", scene.Log.Count, scene.Log.Last.c_str());
+  std::printf("cell scalars: %d error(s): %s\n", scene.Log.Count, scene.Log.LastMessage.c_str());
   EXPECT(scene.Log.Count >= 1);
-  EXPECT(scene.Log.Last.find("cell data") != std::string::npos);
-  EXPECT(scene.Log.Last.find("vtkCellDataToPointData") != std::string::npos);
+  EXPECT(scene.Log.LastMessage.find("cell data") != std::string::npos);
+  EXPECT(scene.Log.LastMessage.find("vtkCellDataToPointData") != std::string::npos);
   EXPECT(scene.Mapper->GetNumberOfTrianglesDrawn() == 0);
 
   // ... or, with CellScalarsToPoints, averaged to the points; the input
@@ -151,32 +135,32 @@ int main()
   scene.Mapper->SetScalarModeToUsePointFieldData();
   scene.Mapper->SelectScalarArray("noSuchArray");
   scene.Render(tets);
-  std::printf("unknown array: %s\n", scene.Log.Last.c_str());
-  EXPECT(scene.Log.Count >= 1 && scene.Log.Last.find("noSuchArray") != std::string::npos);
+  std::printf("unknown array: %s\n", scene.Log.LastMessage.c_str());
+  EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("noSuchArray") != std::string::npos);
 
   // A component out of range.
   scene.Mapper->SelectScalarArray("RTData");
   scene.Mapper->SetVectorComponent(3);
   scene.Render(tets);
-  std::printf("bad component: %s\n", scene.Log.Last.c_str());
-  EXPECT(scene.Log.Count >= 1 && scene.Log.Last.find("component") != std::string::npos);
+  std::printf("bad component: %s\n", scene.Log.LastMessage.c_str());
+  EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("component") != std::string::npos);
   scene.Mapper->SetVectorComponent(0);
 
   // Maximum intensity blending is not what the method does.
   scene.Mapper->SetBlendModeToMaximumIntensity();
   scene.Render(tets);
-  EXPECT(scene.Log.Count >= 1 && scene.Log.Last.find("composite") != std::string::npos);
+  EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("composite") != std::string::npos);
   scene.Mapper->SetBlendModeToComposite();
 
   // A property without opacity points, and a zero unit distance.
   scene.Property->GetScalarOpacity()->RemoveAllPoints();
   scene.Render(tets);
-  EXPECT(scene.Log.Count >= 1 && scene.Log.Last.find("opacity") != std::string::npos);
+  EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("opacity") != std::string::npos);
   scene.Property->GetScalarOpacity()->AddPoint(37, 0.0);
   scene.Property->GetScalarOpacity()->AddPoint(277, 0.5);
   scene.Property->SetScalarOpacityUnitDistance(0.0);
   scene.Render(tets);
-  EXPECT(scene.Log.Count >= 1 && scene.Log.Last.find("unit distance") != std::string::npos);
+  EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("unit distance") != std::string::npos);
   scene.Property->SetScalarOpacityUnitDistance(2.0);
 
   // An empty mesh draws nothing and says nothing.
