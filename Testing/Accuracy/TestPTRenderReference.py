@@ -17,40 +17,19 @@ import argparse
 import json
 import math
 import os
-import shutil
-import subprocess
 import sys
 
 import numpy as np
 
-TINY_POINTS = """POINTS 8 float
-0 0 0  1 0 0  0 1 0  1 1 0  0 0 1  1 0 1  0 1 1  1 1 1
-CELLS 5 25
-4 0 1 2 4
-4 3 2 1 7
-4 5 4 7 1
-4 6 7 4 2
-4 1 2 4 7
-CELL_TYPES 5
-10 10 10 10 10
-"""
-
-# A cube in five tetrahedra: cell scalars only, and a point vector.
-TINY_CELLS = """# vtk DataFile Version 3.0
-cell scalars
-ASCII
-DATASET UNSTRUCTURED_GRID
-""" + TINY_POINTS + """CELL_DATA 5
-SCALARS pressure float 1
-LOOKUP_TABLE default
-0 0.25 0.5 0.75 1
-"""
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from ptrendertest import (CUBE_CELL_SCALARS, CUBE_POINTS, TRANSPARENT_TF,  # noqa: E402
+                          Context as RunContext, check, load_npy, load_png, run_case)
 
 TINY_VECTORS = """# vtk DataFile Version 3.0
 point vectors
 ASCII
 DATASET UNSTRUCTURED_GRID
-""" + TINY_POINTS + """POINT_DATA 8
+""" + CUBE_POINTS + """POINT_DATA 8
 VECTORS velocity float
 0 0 0  0.5 0 0  0 0.5 0  0.5 0.5 0  0 0 0.5  0.5 0 0.5  0 0.5 0.5  0.6 0.6 0.6
 """
@@ -60,13 +39,6 @@ CUBE_TF = {
     "opacity": [[0.0, 0.05], [0.6, 0.5], [1.0, 0.9]],
     "unit_distance": 0.5,
     "background": [0.0, 0.0, 0.0],
-}
-
-TRANSPARENT_TF = {
-    "color": [[0.0, 1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0]],
-    "opacity": [[0.0, 0.0], [1.0, 0.0]],
-    "unit_distance": 1.0,
-    "background": [0.5, 0.5, 0.5],
 }
 
 # The built-in scene's domain is [-1, 1] x [-1, 1] x [-0.44, 0.44]; no
@@ -79,42 +51,7 @@ CAMERA_NO_CLIPPING = {
 }
 
 
-class Failure(Exception):
-    pass
-
-
-def check(condition, message):
-    if not condition:
-        raise Failure(message)
-
-
-class Context:
-    def __init__(self, exe, folder):
-        self.exe = exe
-        self.dir = folder
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def write(self, name, text):
-        with open(self.path(name), "w") as f:
-            f.write(text)
-        return self.path(name)
-
-    def write_json(self, name, doc):
-        return self.write(name, json.dumps(doc))
-
-    def run(self, *args):
-        cmd = [self.exe] + [str(a) for a in args]
-        print("$ " + " ".join(cmd))
-        proc = subprocess.run(cmd, cwd=self.dir, capture_output=True, text=True, timeout=280)
-        print("status %d" % proc.returncode)
-        if proc.stdout:
-            print("--- stdout\n" + proc.stdout.rstrip())
-        if proc.stderr:
-            print("--- stderr\n" + proc.stderr.rstrip())
-        return proc
-
+class Context(RunContext):
     def render(self, method, *args, size=(128, 96)):
         """(process, raw float image, PNG uint8), both row 0 at the top."""
         tag = "%s-%d" % (method, len(os.listdir(self.dir)))
@@ -124,33 +61,7 @@ class Context:
         check(proc.returncode == 0, "ptrender --method %s failed (status %d)"
               % (method, proc.returncode))
         check("error" not in proc.stderr, "an error on stderr")
-        return proc, load_npy(raw, size), load_png(png)
-
-
-def load_npy(path, size):
-    with open(path, "rb") as f:
-        head = f.read(10)
-        check(head[:6] == b"\x93NUMPY" and head[6:8] == b"\x01\x00", "not a .npy v1.0 file")
-        header = f.read(head[8] | (head[9] << 8)).decode("latin1")
-    expected = "{'descr': '<f4', 'fortran_order': False, 'shape': (%d, %d, 4), }" % (size[1], size[0])
-    check(header.rstrip() == expected, "unexpected .npy header %r" % header)
-    image = np.load(path)
-    check(image.dtype == np.float32 and image.shape == (size[1], size[0], 4), "raw shape/dtype")
-    check(np.all(np.isfinite(image)), "raw has non-finite values")
-    return image
-
-
-def load_png(path):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
-
-    check(os.path.isfile(path), "%s was not written" % path)
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[::-1, :, :3]
+        return proc, load_npy(raw, size), load_png(png)[..., :3]
 
 
 def compare(name, image8, reference8, min_psnr, max_error):
@@ -253,7 +164,7 @@ def case_background_grid(c):
 
 def case_cell_scalars(c):
     """Cell scalars are averaged to the points of the input, as the mapper does."""
-    mesh = c.write("cells.vtk", TINY_CELLS)
+    mesh = c.write("cells.vtk", CUBE_CELL_SCALARS)
     tf = c.write_json("tf.json", CUBE_TF)
     proc, raw, png = c.render("reference", "--input", mesh, "--tf", tf)
     check("cell data" in proc.stderr, "no note about cell data")
@@ -285,10 +196,8 @@ def case_errors(c):
     check("reference" in proc.stderr and "classic" in proc.stderr, "the message lacks the methods")
     env = dict(os.environ)
     env.pop("DISPLAY", None)
-    cmd = [c.exe, "--method", "reference", "--size", 32, 24, "--output", c.path("nodisplay.png")]
-    proc = subprocess.run([str(a) for a in cmd], cwd=c.dir, capture_output=True, text=True,
-                          env=env, timeout=280)
-    print(proc.stdout + proc.stderr)
+    proc = c.run("--method", "reference", "--size", 32, 24, "--output", c.path("nodisplay.png"),
+                 env=env)
     check(proc.returncode == 0, "the reference failed without a display")
 
 
@@ -301,16 +210,8 @@ def main():
     parser.add_argument("--output-dir", required=True)
     parser.add_argument("case", choices=sorted(CASES))
     args = parser.parse_args()
-    folder = os.path.join(args.output_dir, args.case)
-    shutil.rmtree(folder, ignore_errors=True)
-    os.makedirs(folder)
-    try:
-        CASES[args.case](Context(os.path.abspath(args.ptrender), folder))
-    except Failure as e:
-        print("FAIL: %s" % e)
-        return 1
-    print("PASS")
-    return 0
+    return run_case(CASES[args.case], args.output_dir, args.case,
+                    lambda folder: Context(os.path.abspath(args.ptrender), folder))
 
 
 if __name__ == "__main__":

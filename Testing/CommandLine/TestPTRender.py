@@ -11,25 +11,15 @@ it needs numpy, and vtkmodules to read PNGs.
 import argparse
 import json
 import os
-import shutil
-import subprocess
 import sys
 
 import numpy as np
 
-SKIP = 125
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from ptrendertest import (CUBE_CELL_SCALARS, CUBE_POINTS, TRANSPARENT_TF,  # noqa: E402
+                          Context as RunContext, check, load_npy, load_png, run_case)
 
-CUBE_POINTS = """POINTS 8 float
-0 0 0  1 0 0  0 1 0  1 1 0  0 0 1  1 0 1  0 1 1  1 1 1
-CELLS 5 25
-4 0 1 2 4
-4 3 2 1 7
-4 5 4 7 1
-4 6 7 4 2
-4 1 2 4 7
-CELL_TYPES 5
-10 10 10 10 10
-"""
+SKIP = 125
 
 # A unit cube in the five tetrahedra of the paper's Figure 1.
 TINY_MESH = """# vtk DataFile Version 3.0
@@ -40,16 +30,6 @@ DATASET UNSTRUCTURED_GRID
 SCALARS temperature float 1
 LOOKUP_TABLE default
 0 0.2 0.2 0.5 0.2 0.5 0.5 1
-"""
-
-TINY_MESH_CELL_ONLY = """# vtk DataFile Version 3.0
-ptrender test: cell data only
-ASCII
-DATASET UNSTRUCTURED_GRID
-""" + CUBE_POINTS + """CELL_DATA 5
-SCALARS pressure float 1
-LOOKUP_TABLE default
-0 0.25 0.5 0.75 1
 """
 
 TRIANGLE_ONLY = """# vtk DataFile Version 3.0
@@ -91,13 +71,6 @@ GOOD_TF = {
     "background": [0.2, 0.3, 0.4],
 }
 
-TRANSPARENT_TF = {
-    "color": [[0.0, 1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0]],
-    "opacity": [[0.0, 0.0], [1.0, 0.0]],
-    "unit_distance": 1.0,
-    "background": [0.5, 0.5, 0.5],
-}
-
 # The built-in scene's domain is [-1, 1] x [-1, 1] x [-0.44, 0.44].
 GOOD_CAMERA = {
     "position": [0.0, -4.0, 3.0],
@@ -110,31 +83,10 @@ GOOD_CAMERA = {
 }
 
 
-class Failure(Exception):
-    pass
-
-
-def check(condition, message):
-    if not condition:
-        raise Failure(message)
-
-
-class Context:
+class Context(RunContext):
     def __init__(self, exe, folder, data_dir):
-        self.exe = exe
-        self.dir = folder
+        super().__init__(exe, folder)
         self.data_dir = data_dir
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def write(self, name, text):
-        with open(self.path(name), "w") as f:
-            f.write(text)
-        return self.path(name)
-
-    def write_json(self, name, doc):
-        return self.write(name, json.dumps(doc))
 
     def data(self, name):
         path = os.path.join(self.data_dir, name)
@@ -142,17 +94,6 @@ class Context:
             print("SKIP: %s is absent (set PT_DATA_DIR or provide ../shared/data)" % path)
             sys.exit(SKIP)
         return path
-
-    def run(self, *args):
-        cmd = [self.exe] + [str(a) for a in args]
-        print("$ " + " ".join(cmd))
-        proc = subprocess.run(cmd, cwd=self.dir, capture_output=True, text=True, timeout=280)
-        print("status %d" % proc.returncode)
-        if proc.stdout:
-            print("--- stdout\n" + proc.stdout.rstrip())
-        if proc.stderr:
-            print("--- stderr\n" + proc.stderr.rstrip())
-        return proc
 
     def expect_error(self, args, *words, status=2):
         """Exit `status` and exactly one stderr line, "ptrender: error: ..." with every word."""
@@ -178,47 +119,18 @@ class Context:
         raw = self.path("raw-%d.npy" % len(os.listdir(self.dir)))
         proc = self.expect_success(list(args) + ["--size", size[0], size[1], "--raw", raw,
                                                  "--output", raw[:-4] + ".png"])
-        image = load_npy(raw, size)
+        image = load_window_npy(raw, size)
         if background is not None:
             check_not_background(image, background)
         return proc, image
 
 
-def load_npy(path, size):
-    """Checks the NPY v1.0 header byte for byte, then loads with numpy."""
-    with open(path, "rb") as f:
-        head = f.read(10)
-        check(head[:6] == b"\x93NUMPY", "bad .npy magic")
-        check(head[6:8] == b"\x01\x00", "not .npy version 1.0")
-        header_len = head[8] | (head[9] << 8)
-        header = f.read(header_len).decode("latin1")
-    check((10 + header_len) % 64 == 0, ".npy header not padded to 64 bytes")
-    check(header.endswith("\n"), ".npy header does not end with a newline")
-    expected = "{'descr': '<f4', 'fortran_order': False, 'shape': (%d, %d, 4), }" % (size[1], size[0])
-    check(header.rstrip() == expected, "unexpected .npy header %r" % header)
-    image = np.load(path)
-    w, h = size
-    check(image.shape == (h, w, 4), "raw shape %s, want %s" % (image.shape, (h, w, 4)))
-    check(image.dtype == np.float32, "raw dtype %s" % image.dtype)
-    check(np.all(np.isfinite(image)), "raw has non-finite values")
+def load_window_npy(path, size):
+    """The --raw of a mapper's frame: the window's pixels, so RGB in [0, 1] and A = 1."""
+    image = load_npy(path, size)
     check(image[..., :3].min() >= 0 and image[..., :3].max() <= 1, "raw RGB outside [0, 1]")
     check(np.all(image[..., 3] == 1), "raw alpha is not 1 everywhere")
     return image
-
-
-def load_png(path):
-    """RGB uint8 array, row 0 at the top."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
-
-    check(os.path.isfile(path), "%s was not written" % path)
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
-    return pixels.reshape(h, w, -1)[::-1]
 
 
 def check_not_background(image, background, fraction=0.005):
@@ -415,7 +327,7 @@ def case_default_scene(c):
     check(proc.stderr == "", "stderr is not empty")
     png = load_png(c.path("ptrender.png"))
     check(png.shape == (150, 200, 3), "PNG shape %s" % (png.shape,))
-    raw = load_npy(c.path("star.npy"), (200, 150))
+    raw = load_window_npy(c.path("star.npy"), (200, 150))
     check(np.abs(raw[..., :3] * 255.0 - png.astype(np.float32)).max() <= 0.51,
           "--raw and the PNG disagree")
     check_not_background(raw, (0, 0, 0), fraction=0.02)
@@ -524,7 +436,7 @@ def case_background_grid(c):
 
 
 def case_cell_scalars(c):
-    mesh = c.write("cells.vtk", TINY_MESH_CELL_ONLY)
+    mesh = c.write("cells.vtk", CUBE_CELL_SCALARS)
     proc, _ = c.render("--input", mesh, background=(0, 0, 0))
     lines = [line for line in proc.stderr.splitlines() if line.strip()]
     check(len(lines) == 1 and lines[0].startswith("ptrender: note: ") and "cell data" in lines[0],
@@ -591,16 +503,8 @@ def main():
     if test is None:
         print("unknown case %r" % args.case)
         return 1
-    folder = os.path.join(args.output_dir, args.case)
-    shutil.rmtree(folder, ignore_errors=True)
-    os.makedirs(folder)
-    try:
-        test(Context(os.path.abspath(args.ptrender), folder, args.data_dir))
-    except Failure as e:
-        print("FAIL: " + str(e))
-        return 1
-    print("PASS")
-    return 0
+    return run_case(test, args.output_dir, args.case,
+                    lambda folder: Context(os.path.abspath(args.ptrender), folder, args.data_dir))
 
 
 if __name__ == "__main__":
