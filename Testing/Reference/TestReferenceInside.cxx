@@ -38,11 +38,7 @@ void Run(const char* what, bool parallel, double nearPlane, double farPlane)
   const int W = 64, H = 48;
 
   pt::ReferenceRenderer r;
-  r.SetMesh(&box);
-  r.SetTransferFunction(tf.ToPT());
-  r.SetCamera(reftest::FromVTK(camera));
-  r.SetSize(W, H);
-  r.SetBackground(bg[0], bg[1], bg[2]);
+  reftest::Configure(r, box, tf.ToPT(), camera, W, H, bg[0], bg[1], bg[2]);
   if (!REF_RENDER(r))
   {
     return;

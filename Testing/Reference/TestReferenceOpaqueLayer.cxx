@@ -228,11 +228,7 @@ void Perspective(const pt::ReferenceMesh& slab, const reftest::PiecewiseTF& tf)
     }
   }
   pt::ReferenceRenderer r;
-  r.SetMesh(&slab);
-  r.SetTransferFunction(tf.ToPT());
-  r.SetCamera(reftest::FromVTK(camera));
-  r.SetSize(W, H);
-  r.SetBackground(0.2, 0.15, 0.1);
+  reftest::Configure(r, slab, tf.ToPT(), camera, W, H, 0.2, 0.15, 0.1);
   r.SetPixelDepthLimits(depth);
   if (!REF_RENDER(r))
   {

@@ -44,11 +44,7 @@ void Run(bool parallel, bool linearTau)
   const int W = 96, H = 80;
 
   pt::ReferenceRenderer renderer;
-  renderer.SetMesh(&mesh);
-  renderer.SetTransferFunction(ptf.ToPT());
-  renderer.SetCamera(reftest::FromVTK(camera));
-  renderer.SetSize(W, H);
-  renderer.SetBackground(bg[0], bg[1], bg[2]);
+  reftest::Configure(renderer, mesh, ptf.ToPT(), camera, W, H, bg[0], bg[1], bg[2]);
   if (!REF_RENDER(renderer))
   {
     return;

@@ -77,11 +77,7 @@ void Slab(bool linearTau)
     camera->SetParallelScale(1.2);
     camera->SetClippingRange(0.5, 5.0);
     pt::ReferenceRenderer r;
-    r.SetMesh(&slab);
-    r.SetTransferFunction(tf.ToPT());
-    r.SetCamera(reftest::FromVTK(camera));
-    r.SetSize(W, H);
-    r.SetBackground(Bg[0], Bg[1], Bg[2]);
+    reftest::Configure(r, slab, tf.ToPT(), camera, W, H, Bg[0], Bg[1], Bg[2]);
     if (!REF_RENDER(r))
     {
       return;
@@ -137,11 +133,7 @@ void Slab(bool linearTau)
     camera->SetViewAngle(35.0);
     camera->SetClippingRange(0.5, 6.0);
     pt::ReferenceRenderer r;
-    r.SetMesh(&slab);
-    r.SetTransferFunction(tf.ToPT());
-    r.SetCamera(reftest::FromVTK(camera));
-    r.SetSize(W, H);
-    r.SetBackground(Bg[0], Bg[1], Bg[2]);
+    reftest::Configure(r, slab, tf.ToPT(), camera, W, H, Bg[0], Bg[1], Bg[2]);
     if (!REF_RENDER(r))
     {
       return;

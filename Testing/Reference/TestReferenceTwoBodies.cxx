@@ -57,11 +57,7 @@ void Run(bool fromFront, bool parallel)
   camera->SetClippingRange(1.0, 12.0);
   const int W = 48, H = 40;
   pt::ReferenceRenderer r;
-  r.SetMesh(&mesh);
-  r.SetTransferFunction(tf.ToPT());
-  r.SetCamera(reftest::FromVTK(camera));
-  r.SetSize(W, H);
-  r.SetBackground(bg[0], bg[1], bg[2]);
+  reftest::Configure(r, mesh, tf.ToPT(), camera, W, H, bg[0], bg[1], bg[2]);
   if (!REF_RENDER(r))
   {
     return;

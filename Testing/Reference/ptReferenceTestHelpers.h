@@ -191,6 +191,19 @@ inline pt::ReferenceCamera FromVTK(vtkCamera* c)
   return rc;
 }
 
+/// The renderer set up for one test image: mesh (kept by pointer), transfer
+/// function, the VTK camera's view, size and background colour.
+inline void Configure(pt::ReferenceRenderer& r, const pt::ReferenceMesh& mesh,
+  const pt::TransferFunction& tf, vtkCamera* camera, int width, int height, double bgR, double bgG,
+  double bgB)
+{
+  r.SetMesh(&mesh);
+  r.SetTransferFunction(tf);
+  r.SetCamera(FromVTK(camera));
+  r.SetSize(width, height);
+  r.SetBackground(bgR, bgG, bgB);
+}
+
 // Chord of segment [p0, p1] inside a tetrahedron: parameters where the line
 // crosses the four triangles (Moeller-Trumbore), clipped to [0, 1]; length.
 inline double TetraChord(const Vec& p0, const Vec& p1, const Vec v[4])
