@@ -62,18 +62,8 @@ void SurfaceColor(int col, int row, double rgb[3])
 void Expected(const reftest::PiecewiseTF& tf, double zFront, double zBack, double length,
   const double bg[3], double rgba[4])
 {
-  double C[3] = { 0, 0, 0 }, T = 1.0;
-  if (length > 0.0)
-  {
-    reftest::RK4(tf,
-      [&](double u) { return Field({ 0, 0, zFront + (zBack - zFront) * u / length }); }, length,
-      20000, C, T);
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    rgba[k] = C[k] + T * bg[k];
-  }
-  rgba[3] = 1.0 - T;
+  reftest::ChordAlongZ(tf, [](double z) { return Field({ 0, 0, z }); }, zFront, zBack, length,
+    20000, bg, rgba);
 }
 
 double MaxAbs(const double* got, const double want[4])

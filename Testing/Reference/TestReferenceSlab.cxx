@@ -39,15 +39,8 @@ reftest::PiecewiseTF MakeTF(bool linearTau)
 void Expected(const reftest::PiecewiseTF& tf, double zFront, double zBack, double length,
   double rgba[4])
 {
-  double C[3] = { 0, 0, 0 }, T = 1.0;
-  reftest::RK4(tf,
-    [&](double u) { return Field({ 0, 0, zFront + (zBack - zFront) * u / length }); }, length,
-    100000, C, T);
-  for (int k = 0; k < 3; ++k)
-  {
-    rgba[k] = C[k] + T * Bg[k];
-  }
-  rgba[3] = 1.0 - T;
+  reftest::ChordAlongZ(tf, [](double z) { return Field({ 0, 0, z }); }, zFront, zBack, length,
+    100000, Bg, rgba);
 }
 
 double RelErr(const double* got, const double want[4])

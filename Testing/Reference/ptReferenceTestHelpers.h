@@ -373,6 +373,25 @@ inline void RK4(const PiecewiseTF& tf, const std::function<double(double)>& scal
   T = y[3];
 }
 
+// The expected pixel of a ray along the z axis through a slab whose scalar
+// depends on z alone: the chord from zFront to zBack, `length` long,
+// integrated by RK4 in `steps` steps, over background bg (A = 1 - T).
+inline void ChordAlongZ(const PiecewiseTF& tf, const std::function<double(double)>& scalarAtZ,
+  double zFront, double zBack, double length, int steps, const double bg[3], double rgba[4])
+{
+  double C[3] = { 0, 0, 0 }, T = 1.0;
+  if (length > 0.0)
+  {
+    RK4(tf, [&](double u) { return scalarAtZ(zFront + (zBack - zFront) * u / length); }, length,
+      steps, C, T);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    rgba[k] = C[k] + T * bg[k];
+  }
+  rgba[3] = 1.0 - T;
+}
+
 // Largest absolute difference between two images' RGBA.
 inline double MaxDiff(const std::vector<double>& a, const std::vector<double>& b)
 {
