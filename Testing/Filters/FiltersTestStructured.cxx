@@ -44,28 +44,8 @@ using pttest::Check;
 
 namespace
 {
-struct Run
-{
-  vtkSmartPointer<vtkUnstructuredGrid> Output;
-  int Warnings = 0;
-  int Errors = 0;
-  vtkIdType Dropped = 0;
-};
-
-Run Tetrahedralize(vtkDataSet* input)
-{
-  vtkNew<vtkPTTetrahedralize> filter;
-  pttest::EventCounter warnings(filter, vtkCommand::WarningEvent);
-  pttest::EventCounter errors(filter, vtkCommand::ErrorEvent);
-  filter->SetInputData(input);
-  filter->Update();
-  Run r;
-  r.Output = filter->GetOutput();
-  r.Warnings = warnings.Count;
-  r.Errors = errors.Count;
-  r.Dropped = filter->GetNumberOfDroppedCells();
-  return r;
-}
+using Run = pttest::TetrahedralizeRun;
+using pttest::Tetrahedralize;
 
 /// Adds "pid" point data and "cid" (1 component) and "vec" (3 components)
 /// cell data, numbered by id.

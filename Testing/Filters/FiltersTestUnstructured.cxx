@@ -46,30 +46,8 @@ using pttest::Check;
 
 namespace
 {
-struct Run
-{
-  vtkSmartPointer<vtkUnstructuredGrid> Output;
-  int Warnings = 0;
-  int Errors = 0;
-  vtkIdType Dropped = 0;
-};
-
-Run Tetrahedralize(vtkDataSet* input, bool subdivideQuadraticTetra = true)
-{
-  vtkNew<vtkPTTetrahedralize> filter;
-  filter->SetSubdivideQuadraticTetra(subdivideQuadraticTetra);
-  pttest::EventCounter warnings(filter, vtkCommand::WarningEvent);
-  pttest::EventCounter errors(filter, vtkCommand::ErrorEvent);
-  pttest::EventCounter executiveErrors(filter->GetExecutive(), vtkCommand::ErrorEvent);
-  filter->SetInputData(input);
-  filter->Update();
-  Run r;
-  r.Output = filter->GetOutput();
-  r.Warnings = warnings.Count;
-  r.Errors = errors.Count;
-  r.Dropped = filter->GetNumberOfDroppedCells();
-  return r;
-}
+using Run = pttest::TetrahedralizeRun;
+using pttest::Tetrahedralize;
 
 void AddPointIds(vtkDataSet* ds)
 {

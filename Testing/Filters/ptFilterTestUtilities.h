@@ -4,6 +4,7 @@
 #define ptFilterTestUtilities_h
 
 #include "ptTestSupport.h" // Check, ExitCode, EventCounter
+#include "vtkPTTetrahedralize.h"
 
 #include "vtkCell.h"
 #include "vtkCellArray.h"
@@ -29,6 +30,34 @@
 
 namespace pttest
 {
+
+/// One run of vtkPTTetrahedralize: its output and what it reported.
+struct TetrahedralizeRun
+{
+  vtkSmartPointer<vtkUnstructuredGrid> Output;
+  int Warnings = 0;
+  int Errors = 0;
+  vtkIdType Dropped = 0;
+};
+
+/// vtkPTTetrahedralize on input, its warnings and errors counted (and kept
+/// from being printed, the executive's too).
+inline TetrahedralizeRun Tetrahedralize(vtkDataSet* input, bool subdivideQuadraticTetra = true)
+{
+  vtkNew<vtkPTTetrahedralize> filter;
+  filter->SetSubdivideQuadraticTetra(subdivideQuadraticTetra);
+  EventCounter warnings(filter, vtkCommand::WarningEvent);
+  EventCounter errors(filter, vtkCommand::ErrorEvent);
+  EventCounter executiveErrors(filter->GetExecutive(), vtkCommand::ErrorEvent);
+  filter->SetInputData(input);
+  filter->Update();
+  TetrahedralizeRun r;
+  r.Output = filter->GetOutput();
+  r.Warnings = warnings.Count;
+  r.Errors = errors.Count;
+  r.Dropped = filter->GetNumberOfDroppedCells();
+  return r;
+}
 
 inline double SignedVolume(const double a[3], const double b[3], const double c[3], const double d[3])
 {
