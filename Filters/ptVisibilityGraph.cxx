@@ -427,6 +427,23 @@ void MPVOOrdering::Relax(vtkIdType c)
   }
 }
 
+template <typename Visit>
+void MPVOOrdering::ForEachFrontInComponent(vtkIdType c, vtkIdType component, Visit visit) const
+{
+  const vtkIdType* twins = this->Adjacency->Twin.data() + 4 * c;
+  unsigned int mask = this->Front[c];
+  while (mask)
+  {
+    const int k = LowestBit(mask);
+    mask &= mask - 1;
+    const vtkIdType d = twins[k] >> 2;
+    if (!this->Placed[d] && this->Component[d] == component)
+    {
+      visit(d);
+    }
+  }
+}
+
 void MPVOOrdering::FindCycles()
 {
   const vtkIdType numCells = this->Adjacency->NumberOfCells;
@@ -529,17 +546,7 @@ void MPVOOrdering::FindCycles()
     {
       const vtkIdType c = this->ComponentCells[i];
       external += this->Behind[c];
-      unsigned int mask = this->Front[c];
-      while (mask)
-      {
-        const int k = LowestBit(mask);
-        mask &= mask - 1;
-        const vtkIdType d = twins[4 * c + k] >> 2;
-        if (!this->Placed[d] && this->Component[d] == s)
-        {
-          --external; // an internal edge
-        }
-      }
+      this->ForEachFrontInComponent(c, s, [&](vtkIdType) { --external; }); // internal edges
       key = std::max(key, this->CellKey(c));
     }
     this->ExternalBehind[s] = external;
@@ -554,7 +561,6 @@ void MPVOOrdering::FindCycles()
 
 void MPVOOrdering::EmitComponent(vtkIdType s)
 {
-  const vtkIdType* twins = this->Adjacency->Twin.data();
   this->LocalCells.clear();
   for (vtkIdType i = this->ComponentStart[s]; i < this->ComponentStart[s + 1]; ++i)
   {
@@ -569,17 +575,9 @@ void MPVOOrdering::EmitComponent(vtkIdType s)
   this->LocalBehind.assign(size, 0);
   for (vtkIdType c : this->LocalCells)
   {
-    unsigned int mask = this->Front[c];
-    while (mask)
-    {
-      const int k = LowestBit(mask);
-      mask &= mask - 1;
-      const vtkIdType d = twins[4 * c + k] >> 2;
-      if (!this->Placed[d] && this->Component[d] == s)
-      {
-        ++this->LocalBehind[static_cast<std::size_t>(this->TarjanIndex[d])];
-      }
-    }
+    this->ForEachFrontInComponent(c, s, [&](vtkIdType d) {
+      ++this->LocalBehind[static_cast<std::size_t>(this->TarjanIndex[d])];
+    });
   }
   // Min-heap on (behind, farther first, id).
   auto worse = [](const LocalEntry& a, const LocalEntry& b) {
@@ -614,20 +612,12 @@ void MPVOOrdering::EmitComponent(vtkIdType s)
     this->Order[this->Tail++] = top.Id;
     this->Placed[top.Id] = 1;
     this->Behind[top.Id] = 0;
-    unsigned int mask = this->Front[top.Id];
-    while (mask)
-    {
-      const int k = LowestBit(mask);
-      mask &= mask - 1;
-      const vtkIdType d = twins[4 * top.Id + k] >> 2;
-      if (!this->Placed[d] && this->Component[d] == s)
-      {
-        const std::size_t ld = static_cast<std::size_t>(this->TarjanIndex[d]);
-        --this->LocalBehind[ld];
-        this->LocalHeap.push_back({ this->LocalBehind[ld], this->CellKey(d), d });
-        std::push_heap(this->LocalHeap.begin(), this->LocalHeap.end(), worse);
-      }
-    }
+    this->ForEachFrontInComponent(top.Id, s, [&](vtkIdType d) {
+      const std::size_t ld = static_cast<std::size_t>(this->TarjanIndex[d]);
+      --this->LocalBehind[ld];
+      this->LocalHeap.push_back({ this->LocalBehind[ld], this->CellKey(d), d });
+      std::push_heap(this->LocalHeap.begin(), this->LocalHeap.end(), worse);
+    });
   }
 }
 

@@ -159,6 +159,10 @@ private:
   void PopReady(std::size_t bucket);
   void FindCycles();
   void EmitComponent(vtkIdType component);
+  // Calls visit(d) for every cell d of component `component`, not yet
+  // placed, that lies in front of cell c.
+  template <typename Visit>
+  void ForEachFrontInComponent(vtkIdType c, vtkIdType component, Visit visit) const;
   void ForceOne();
   void PushHeap(double key, vtkIdType id);
 
