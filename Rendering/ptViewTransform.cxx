@@ -82,7 +82,7 @@ void ViewTransform::SetEye(const double eye[4])
 namespace
 {
 // Homogeneous clip coordinates of world point p under row-major matrix m.
-inline void ToClip(const double m[16], const double p[3], double clip[4])
+inline void ClipOf(const double m[16], const double p[3], double clip[4])
 {
   for (int r = 0; r < 4; ++r)
   {
@@ -94,7 +94,7 @@ inline void ToClip(const double m[16], const double p[3], double clip[4])
 double ViewTransform::Project(const double p[3], double ndc[3]) const
 {
   double c[4];
-  ToClip(this->M, p, c);
+  ClipOf(this->M, p, c);
   const double iw = (c[3] != 0.0) ? 1.0 / c[3] : 0.0;
   ndc[0] = c[0] * iw;
   ndc[1] = c[1] * iw;
@@ -105,7 +105,17 @@ double ViewTransform::Project(const double p[3], double ndc[3]) const
 unsigned char ViewTransform::Outcode(const double p[3]) const
 {
   double c[4];
-  ToClip(this->M, p, c);
+  ClipOf(this->M, p, c);
+  return ClipOutcode(c);
+}
+
+void ViewTransform::ToClip(const double world[3], double clip[4]) const
+{
+  ClipOf(this->M, world, clip);
+}
+
+unsigned char ViewTransform::ClipOutcode(const double c[4])
+{
   const double w = c[3];
   return static_cast<unsigned char>((c[0] < -w) | ((c[0] > w) << 1) | ((c[1] < -w) << 2) |
     ((c[1] > w) << 3) | ((c[2] < -w) << 4) | ((c[2] > w) << 5));
@@ -114,7 +124,7 @@ unsigned char ViewTransform::Outcode(const double p[3]) const
 void ViewTransform::Unproject(const double ndc[3], double p[3]) const
 {
   double c[4];
-  ToClip(this->Inverse, ndc, c);
+  ClipOf(this->Inverse, ndc, c);
   const double iw = (c[3] != 0.0) ? 1.0 / c[3] : 0.0;
   p[0] = c[0] * iw;
   p[1] = c[1] * iw;

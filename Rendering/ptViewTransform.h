@@ -47,6 +47,10 @@ public:
    * whose vertices all share a bit lies outside the view frustum.
    */
   unsigned char Outcode(const double world[3]) const;
+  /// World point to clip coordinates (x, y, z, w), before the divide.
+  void ToClip(const double world[3], double clip[4]) const;
+  /// The outcode (as Outcode) of a point already in clip coordinates.
+  static unsigned char ClipOutcode(const double clip[4]);
 
   /// NDC point back to world coordinates (V^-1).
   void Unproject(const double ndc[3], double world[3]) const;

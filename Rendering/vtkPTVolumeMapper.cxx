@@ -1113,7 +1113,6 @@ void vtkPTVolumeMapper::SelectExactPrimitives(vtkRenderer* ren)
   Internals& impl = *this->Impl;
   const vtkIdType numPoints = impl.Tetrahedra->GetNumberOfPoints();
   const pt::ViewTransform view = CameraView(ren);
-  const double* worldToClip = view.GetWorldToClip();
   int width, height, x0, y0;
   ren->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
 
@@ -1126,14 +1125,9 @@ void vtkPTVolumeMapper::SelectExactPrimitives(vtkRenderer* ren)
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const double* p = &impl.World[3 * i];
       double* c = &impl.Clip[4 * i];
-      for (int r = 0; r < 4; ++r)
-      {
-        const double* row = worldToClip + 4 * r;
-        c[r] = row[0] * p[0] + row[1] * p[1] + row[2] * p[2] + row[3];
-      }
-      impl.Outcode[i] = view.Outcode(p);
+      view.ToClip(&impl.World[3 * i], c);
+      impl.Outcode[i] = pt::ViewTransform::ClipOutcode(c);
       const bool inFront = c[3] > 0.0 && c[2] >= -c[3];
       const double x = inFront ? c[0] / c[3] : 0.0;
       const double y = inFront ? c[1] / c[3] : 0.0;

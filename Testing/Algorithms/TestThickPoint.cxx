@@ -196,5 +196,34 @@ int main()
     PT_CHECK(out.NumberOfTriangles == 0);
   }
 
+  // Section 2.3's map in clip coordinates: ToClip then the divide is
+  // Project, and the frustum outcode is the same from clip coordinates.
+  {
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(0.3, -2.0, 1.5);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetViewUp(0, 0, 1);
+    camera->SetClippingRange(0.5, 6.0);
+    double m[16];
+    vtkMatrix4x4::DeepCopy(m, camera->GetCompositeProjectionTransformMatrix(1.0, -1, 1));
+    pt::ViewTransform view;
+    PT_CHECK(view.SetWorldToClip(m));
+    const double points[4][3] = { { 0, 0, 0 }, { 5, 0, 0 }, { 0, 0, -9 }, { 0.3, -1.8, 1.35 } };
+    const unsigned char inside[4] = { 1, 0, 0, 0 };
+    for (int i = 0; i < 4; ++i)
+    {
+      double clip[4], ndc[3];
+      view.ToClip(points[i], clip);
+      const double w = view.Project(points[i], ndc);
+      PT_NEAR(clip[3], w, 1e-15);
+      for (int k = 0; k < 3; ++k)
+      {
+        PT_NEAR(clip[k] / clip[3], ndc[k], 1e-12);
+      }
+      PT_CHECK(pt::ViewTransform::ClipOutcode(clip) == view.Outcode(points[i]));
+      PT_CHECK((view.Outcode(points[i]) == 0) == (inside[i] == 1));
+    }
+  }
+
   return pttest::Finish("TestThickPoint");
 }
