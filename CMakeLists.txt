@@ -6,6 +6,16 @@
 cmake_minimum_required(VERSION 3.16)
 project(ProjectedTetrahedra VERSION 0.1.0 LANGUAGES C CXX)
 
+# What to build (README.md, "Building by hand"). The VTK modules and their
+# Python package are always built; the rest can be left out.
+option(PT_BUILD_PLUGIN "Build the ParaView plugin (Plugin/, XML/)" ON)
+option(PT_BUILD_PTRENDER "Build the command-line renderer ptrender" ON)
+include(CTest) # BUILD_TESTING (default ON): the tests under Testing/
+include(CMakeDependentOption)
+cmake_dependent_option(PT_BUILD_BENCHMARK
+  "Build the benchmarks (Testing/Benchmark, OrderingBenchmark) with the tests" ON
+  "BUILD_TESTING" OFF)
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(BUILD_SHARED_LIBS ON)
@@ -26,6 +36,7 @@ include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(PT_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/projectedtetra")
 
 # --- VTK modules ------------------------------------------------------------
 vtk_module_find_modules(pt_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
@@ -41,44 +52,71 @@ vtk_module_build(
   INSTALL_EXPORT       ProjectedTetrahedra
   ARCHIVE_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION  "${CMAKE_INSTALL_INCLUDEDIR}/projectedtetra"
-  CMAKE_DESTINATION    "${CMAKE_INSTALL_LIBDIR}/cmake/projectedtetra"
+  CMAKE_DESTINATION    "${PT_CMAKE_DESTINATION}"
   HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/ProjectedTetrahedra"
   ENABLE_WRAPPING      ON)
 
 # --- Python package `projectedtetra` ----------------------------------------
-# In the build tree it lives in build/lib/python3/site-packages; README says
-# which PYTHONPATH makes it importable from /usr/bin/python3 and pvpython.
+# lib/python3/site-packages in the build tree and under the install prefix;
+# README says which PYTHONPATH makes it importable from /usr/bin/python3 and
+# pvpython. No TARGET: that is for static builds, and its generated header
+# would be installed as include/<target name>.h (it was include/Python.h,
+# shadowing CPython's).
 set(PT_PYTHON_SITE "lib/python3/site-packages")
 vtk_module_wrap_python(
   MODULES             ${pt_modules}
-  TARGET              PT::Python
   PYTHON_PACKAGE      projectedtetra
   MODULE_DESTINATION  "${PT_PYTHON_SITE}"
-  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/projectedtetra"
+  CMAKE_DESTINATION   "${PT_CMAKE_DESTINATION}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   INSTALL_EXPORT      ProjectedTetrahedraPython
   BUILD_STATIC        OFF)
-vtk_module_python_default_destination(_unused)
+set(pt_python_init "${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}/projectedtetra/__init__.py")
 file(GENERATE
-  OUTPUT  "${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}/projectedtetra/__init__.py"
+  OUTPUT  "${pt_python_init}"
   CONTENT "\"\"\"Projected Tetrahedra (Shirley & Tuchman 1990) for VTK.\"\"\"\nfrom .vtkPTFilters import *\nfrom .vtkPTRendering import *\n")
+install(FILES "${pt_python_init}" DESTINATION "${PT_PYTHON_SITE}/projectedtetra")
+
+# --- CMake package: find_package(projectedtetra) -----------------------------
+# Gives the imported targets PT::Filters and PT::Rendering (CMake/README.md).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(CMake/projectedtetra-config.cmake.in
+  "${CMAKE_BINARY_DIR}/CMakeFiles/projectedtetra-config.cmake"
+  INSTALL_DESTINATION "${PT_CMAKE_DESTINATION}"
+  PATH_VARS CMAKE_INSTALL_BINDIR PT_PYTHON_SITE)
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/CMakeFiles/projectedtetra-config-version.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/CMakeFiles/projectedtetra-config.cmake"
+  "${CMAKE_BINARY_DIR}/CMakeFiles/projectedtetra-config-version.cmake"
+  DESTINATION "${PT_CMAKE_DESTINATION}")
 
 # --- ParaView plugin --------------------------------------------------------
-paraview_plugin_scan(
-  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
-  PROVIDES_PLUGINS  pt_plugins
-  ENABLE_BY_DEFAULT ON)
-paraview_plugin_build(
-  PLUGINS              ${pt_plugins}
-  RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
-  LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-plugins"
-  TARGET               PT::paraview_plugins)
+# lib/paraview-plugins/ProjectedTetrahedra/ProjectedTetrahedra.so, and
+# lib/paraview-plugins/ProjectedTetrahedra.plugins.xml, which lists it for
+# ParaView's plugin manager without autoloading it (README.md: loading and
+# autoloading).
+if (PT_BUILD_PLUGIN)
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS  pt_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS              ${pt_plugins}
+    RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-plugins"
+    PLUGINS_FILE_NAME    "ProjectedTetrahedra.plugins.xml"
+    HEADERS_DESTINATION  "${CMAKE_INSTALL_INCLUDEDIR}/projectedtetra"
+    TARGET               PT::paraview_plugins)
+endif ()
 
 # --- Command-line renderer and tests ------------------------------------------
-add_subdirectory(Rendering/ptrender)
+if (PT_BUILD_PTRENDER)
+  add_subdirectory(Rendering/ptrender)
+endif ()
 
-include(CTest)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

@@ -5,8 +5,9 @@ set(classes
   vtkPTTetrahedralize)
 
 # Plain (non-VTK-object) algorithm code: unit tested without a pipeline.
-set(private_headers
-  ptCheckerboard.h
+# The exported ones' headers are installed (not wrapped: not VTK classes);
+# ptCheckerboard.h is vtkPTTetrahedralize's own.
+set(exported_headers
   ptFaceAdjacency.h
   ptViewpoint.h
   ptVisibilityGraph.h)
@@ -18,4 +19,5 @@ set(sources
 vtk_module_add_module(PT::Filters
   CLASSES         ${classes}
   SOURCES         ${sources}
-  PRIVATE_HEADERS ${private_headers})
+  PRIVATE_HEADERS ptCheckerboard.h ${exported_headers})
+vtk_module_install_headers(FILES ${exported_headers})

@@ -4,8 +4,9 @@ set(classes
   vtkPTVolumeMapper)
 
 # The paper's algorithm as plain functions and small classes (no OpenGL, no
-# pipeline), each unit tested on its own; the mapper composes them. Their
-# headers are not wrapped, but they are exported for the unit tests.
+# pipeline), each unit tested on its own; the mapper composes them. They are
+# exported, and their headers installed beside the classes' (not wrapped:
+# they are not VTK classes), for the unit tests and for code built on them.
 set(sources
   ptCoveringPolygon.cxx
   ptRayIntegration.cxx
@@ -53,3 +54,4 @@ vtk_module_add_module(PT::Rendering
   CLASSES         ${classes}
   SOURCES         ${sources} ${shader_sources}
   PRIVATE_HEADERS ${headers} ${shader_headers})
+vtk_module_install_headers(FILES ${headers})

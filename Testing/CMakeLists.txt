@@ -30,9 +30,20 @@ function (pt_add_cxx_test)
   endif ()
 endfunction ()
 
-# One folder per area; each is added once it has a CMakeLists.txt.
-foreach (area IN ITEMS Algorithms Filters Ordering Rendering Reference Accuracy Python ParaView CommandLine Benchmark)
-  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
-    add_subdirectory(${area})
-  endif ()
+# One folder per area. The plugin's, ptrender's and the benchmark's tests
+# only when those are built (PT_BUILD_PLUGIN, PT_BUILD_PTRENDER,
+# PT_BUILD_BENCHMARK); Accuracy and Ordering leave out their cases that
+# need ptrender or are benchmarks.
+set(pt_test_areas Setup Algorithms Filters Ordering Rendering Reference Accuracy Python Install)
+if (PT_BUILD_PLUGIN)
+  list(APPEND pt_test_areas ParaView)
+endif ()
+if (PT_BUILD_PTRENDER)
+  list(APPEND pt_test_areas CommandLine)
+endif ()
+if (PT_BUILD_BENCHMARK)
+  list(APPEND pt_test_areas Benchmark)
+endif ()
+foreach (area IN LISTS pt_test_areas)
+  add_subdirectory(${area})
 endforeach ()

@@ -22,3 +22,8 @@ if (TARGET VTK::IOExodus)
   target_link_libraries(ptrender PRIVATE "$<TARGET_FILE:VTK::IOExodus>")
   target_compile_definitions(ptrender PRIVATE PTRENDER_HAVE_EXODUS)
 endif ()
+
+# Installed to <prefix>/bin, finding the project's libraries in <prefix>/lib.
+set_target_properties(ptrender PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS ptrender RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -34,6 +34,9 @@ endforeach ()
 
 # ptrender --method reference: the same scene through the reference, its
 # --raw (A = 1 - T) and PNG, --frames, and agreement with the exact method.
+if (NOT PT_BUILD_PTRENDER)
+  return ()
+endif ()
 foreach (case IN ITEMS builtin scene_files frames background_grid cell_scalars components errors)
   add_test(NAME Accuracy_ptrender_reference_${case}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTRenderReference.py"

@@ -14,4 +14,6 @@ pt_add_cxx_test(NAME OrderingTestRealData SOURCES OrderingTestRealData.cxx
 
 # The sort benchmark: built, not run by ctest (speed is measured by
 # benchmarks, never by timed tests). build/bin/tests/OrderingBenchmark.
-pt_add_cxx_test(NAME OrderingBenchmark SOURCES OrderingBenchmark.cxx EXECUTABLE_ONLY)
+if (PT_BUILD_BENCHMARK)
+  pt_add_cxx_test(NAME OrderingBenchmark SOURCES OrderingBenchmark.cxx EXECUTABLE_ONLY)
+endif ()
