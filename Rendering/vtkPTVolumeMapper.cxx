@@ -14,7 +14,9 @@
 #include "vtkCellData.h"
 #include "vtkCellDataToPointData.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -176,6 +178,7 @@ struct vtkPTVolumeMapper::Internals
 
   int BufferSize[2] = { 0, 0 };
   int DepthFormat = -1;
+  vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   bool DepthAttached = false;
   vtkWindow* Context = nullptr;
 };
@@ -981,6 +984,13 @@ bool vtkPTVolumeMapper::DrawTriangles(vtkRenderer* ren)
       ok = this->Method == EXACT ? this->DrawExact(ren) : this->DrawClassic(ren);
     }
   }
+  if (ok && this->CaptureVolumeImage)
+  {
+    // Whichever path drew it (cell order, the A-buffer's resolve, or the
+    // fallback), the float buffer holds the volume now, and only until the
+    // next frame clears it.
+    this->ReadVolumeImage(width, height);
+  }
   ostate->PopFramebufferBindings();
   if (!ok)
   {
@@ -1654,10 +1664,38 @@ bool vtkPTVolumeMapper::ResolveABuffer(vtkRenderer* ren, int width, int height)
 }
 
 //------------------------------------------------------------------------------
+// CaptureVolumeImage: the float buffer, bound as the read framebuffer while
+// DrawTriangles still holds it (the resolve's memory barrier covers reads
+// through the framebuffer), into VolumeImage. The caller restores the bindings.
+void vtkPTVolumeMapper::ReadVolumeImage(int width, int height)
+{
+  Internals& impl = *this->Impl;
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("VolumeRGBA");
+  rgba->SetNumberOfComponents(4);
+  if (!rgba->SetNumberOfValues(static_cast<vtkIdType>(width) * height * 4))
+  {
+    vtkErrorMacro("Could not allocate the volume image of " << width << " x " << height);
+    return;
+  }
+  impl.Framebuffer->Bind(GL_READ_FRAMEBUFFER);
+  impl.Framebuffer->ActivateReadBuffer(0);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
+  impl.VolumeImage->SetDimensions(width, height, 1);
+  impl.VolumeImage->GetPointData()->SetScalars(rgba);
+}
+
+vtkImageData* vtkPTVolumeMapper::GetLastVolumeImage()
+{
+  return this->Impl->VolumeImage;
+}
+
+//------------------------------------------------------------------------------
 void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkNew<vtkTimerLog> total;
   total->StartTimer();
+  this->Impl->VolumeImage->Initialize(); // empty unless this frame captures one
   this->NumberOfTrianglesDrawn = 0;
   if (this->BlendMode != COMPOSITE_BLEND)
   {
@@ -1766,6 +1804,9 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   os << indent << "CellScalarsToPoints: " << this->CellScalarsToPoints << "\n";
   os << indent << "SynchronizeTiming: " << this->SynchronizeTiming << "\n";
+  const int* imageSize = this->Impl->VolumeImage->GetDimensions();
+  os << indent << "CaptureVolumeImage: " << this->CaptureVolumeImage << " (last image "
+     << imageSize[0] << " x " << imageSize[1] << ")\n";
   os << indent << "Ordering: " << GetOrderingName(this->Ordering) << " (last frame "
      << GetOrderingName(this->LastOrderingUsed) << ", " << this->LastNumberOfCellsInCycles
      << " cells in cycles)\n";

@@ -51,6 +51,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkImageData;
 class vtkShaderProgram;
 class vtkVisibilitySort;
 
@@ -188,6 +189,34 @@ public:
   vtkGetMacro(SynchronizeTiming, bool);
   vtkBooleanMacro(SynchronizeTiming, bool);
 
+  /**
+   * When on, every Render reads the volume's own float image back from the
+   * GPU after drawing it, for GetLastVolumeImage (off by default: the
+   * readback stalls the pipeline and copies width x height x 16 bytes).
+   */
+  vtkSetMacro(CaptureVolumeImage, bool);
+  vtkGetMacro(CaptureVolumeImage, bool);
+  vtkBooleanMacro(CaptureVolumeImage, bool);
+
+  /**
+   * The volume alone as the last Render with CaptureVolumeImage on drew it:
+   * the 32-bit float RGBA buffer the cells are composited into (the
+   * ordering's draw, or the A-buffer's resolve), read before it is
+   * composited over the render window. The window has 8 bits per channel;
+   * this image has the method's full float accuracy, so that it can be
+   * compared with an exact image (vtkPTReferenceRenderer) below 1/255.
+   * Premultiplied RGBA: over a background B the pixel is
+   * RGB + (1 - A) * B, and A is the volume's opacity along the pixel's ray
+   * (1 - T, T its transmittance). Opaque geometry already drawn is not in
+   * it: the volume ends at its depth, and its colour is the B to composite
+   * over. Dimensions: the renderer's tiled size, rows bottom first as in
+   * every vtkImageData; point scalars "VolumeRGBA", 4 float components.
+   * Empty (no points) when capturing is off or the last Render drew
+   * nothing (no cells, an error). The object is the mapper's, reused by the
+   * next Render: copy it to keep it.
+   */
+  vtkImageData* GetLastVolumeImage();
+
   ///@{
   /// Wall-clock seconds of the stages of the last Render.
   double GetLastSortTime() const { return this->LastSortTime; }
@@ -233,6 +262,7 @@ protected:
   int VectorComponent = 0;
   bool CellScalarsToPoints = false;
   bool SynchronizeTiming = false;
+  bool CaptureVolumeImage = false;
   int Ordering = ORDERING_AUTOMATIC;
   int LastOrderingUsed = ORDERING_MPVO;
   vtkIdType LastNumberOfCellsInCycles = 0;
@@ -267,6 +297,7 @@ protected:
   bool DrawExact(vtkRenderer* ren);
   bool BeginABuffer(int width, int height);
   bool ResolveABuffer(vtkRenderer* ren, int width, int height);
+  void ReadVolumeImage(int width, int height);
 
 private:
   vtkPTVolumeMapper(const vtkPTVolumeMapper&) = delete;

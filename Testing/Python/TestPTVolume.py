@@ -4,7 +4,10 @@ vtkPTBinaryStarSource -> vtkPTTetrahedralize -> vtkPTVolumeMapper in an
 offscreen vtkRenderWindow, with the built-in scene's transfer function and
 camera (vtkPTBuiltInScene). Checks the mapper's counters, that the first
 frame is not just background, and compares that frame with a baseline
-through vtkTesting (threshold explicit, --threshold).
+through vtkTesting (threshold explicit, --threshold). Then the float image
+of the volume (CaptureVolumeImage, GetLastVolumeImage) for both methods and
+every ordering: its composite over the background is what the 8-bit window
+shows, to the window's rounding.
 
 usage: TestPTVolume.py --baseline PythonPTVolume.png --output-dir DIR [--name NAME]
                        [--threshold T]
@@ -129,8 +132,57 @@ def main():
     if result != vtkTesting.PASSED:
         fail("the image differs from %s by more than the threshold %g (images in %s)"
              % (args.baseline, args.threshold, out_dir))
+    check_volume_image(window, mapper, background)
     print("PASS")
     return 0
+
+
+def check_volume_image(window, mapper, background):
+    """GetLastVolumeImage: empty without CaptureVolumeImage; with it, for both methods and every
+    ordering (the A-buffer's resolve included), premultiplied float RGBA, rows bottom first,
+    whose composite over the background the window holds rounded to 8 bits."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkFloatArray
+
+    if mapper.GetLastVolumeImage().GetNumberOfPoints() != 0:
+        fail("GetLastVolumeImage() is not empty with CaptureVolumeImage off")
+    mapper.CaptureVolumeImageOn()
+    if "CaptureVolumeImage: 1" not in str(mapper):
+        fail("PrintSelf does not report CaptureVolumeImage")
+    M = type(mapper)
+    for method in (M.CLASSIC, M.EXACT):
+        for ordering in (M.ORDERING_CENTROID, M.ORDERING_MPVO, M.ORDERING_ORDER_INDEPENDENT):
+            mapper.SetMethod(method)
+            mapper.SetOrdering(ordering)
+            window.Render()
+            if mapper.GetLastFrameFellBack():
+                window.Render()  # the A-buffer grew from the last frame's count
+            label = "%s, %s" % (M.GetMethodName(method),
+                                M.GetOrderingName(mapper.GetLastOrderingUsed()))
+            image = mapper.GetLastVolumeImage()
+            scalars = image.GetPointData().GetScalars()
+            if image.GetDimensions() != (WIDTH, HEIGHT, 1) or scalars is None:
+                fail("%s: volume image %s, want %d x %d" % (label, image.GetDimensions(), WIDTH,
+                                                             HEIGHT))
+            if (scalars.GetName() != "VolumeRGBA" or scalars.GetNumberOfComponents() != 4
+                    or scalars.GetDataType() != VTK_FLOAT):
+                fail("%s: volume image scalars %r, %d components, type %d" % (
+                    label, scalars.GetName(), scalars.GetNumberOfComponents(),
+                    scalars.GetDataType()))
+            volume = vtk_to_numpy(scalars).reshape(HEIGHT, WIDTH, 4).astype(np.float64)
+            pixels = vtkFloatArray()
+            window.GetRGBAPixelData(0, 0, WIDTH - 1, HEIGHT - 1, 0, pixels)  # bottom first too
+            shown = vtk_to_numpy(pixels).reshape(HEIGHT, WIDTH, 4)[..., :3]
+            composited = volume[..., :3] + (1.0 - volume[..., 3:]) * np.asarray(background)
+            error = 255.0 * float(np.abs(composited - shown).max())
+            alpha = volume[..., 3]
+            print("volume image, %s: A in [%.4f, %.4f], largest |composite - window| %.3f/255"
+                  % (label, alpha.min(), alpha.max(), error))
+            if not (alpha.min() >= 0.0 and 0.05 < alpha.max() <= 1.0 + 1e-6):
+                fail("%s: the volume image's A is not an opacity" % label)
+            if error > 0.51:
+                fail("%s: the window is not the volume image over the background" % label)
 
 
 def report_difference(image, baseline_path):
