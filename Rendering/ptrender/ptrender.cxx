@@ -135,14 +135,17 @@ Output
   --size W H          image size in pixels (default 512 512).
   --output out.png    RGB PNG of the first frame (default ./ptrender.png).
   --raw out.npy       the first frame as float32 H x W x 4 RGBA (NumPy .npy v1.0),
-                      row 0 at the top: RGB is the image composited over the
-                      background (exactly the PNG's pixels / 255: the window has 8
-                      bits per channel), A = 1 everywhere. That is premultiplied
-                      RGBA of the opaque composite, what scene-format.md compares.
-                      With --method reference: RGB is the composited pixel
-                      C + T * background unquantized (the PNG holds it rounded to
-                      8 bits), and A = 1 - T, the opacity of the volume along the
-                      pixel's ray (T its transmittance).
+                      row 0 at the top, in float throughout: the mapper's own
+                      float buffer (vtkPTVolumeMapper::GetLastVolumeImage,
+                      premultiplied C and opacity A of the volume alone), with
+                      RGB = C + (1 - A) * background composited here in float
+                      (tf.json's background, or the grid of --background-grid)
+                      and A the volume's opacity. The PNG is the 8-bit window,
+                      so it differs from RGB by its rounding (the window has 8
+                      bits per channel). With --method reference: RGB is the
+                      exact pixel C + T * background and A = 1 - T (T the
+                      pixel ray's transmittance), the same convention, so the
+                      two compare directly; its PNG holds RGB rounded to 8 bits.
   --frames N          after the first frame, render N more while orbiting the
                       camera by 360/N degrees in azimuth each, and print one JSON
                       line on stdout:
@@ -583,16 +586,50 @@ vtkSmartPointer<vtkImageData> GridImage(int width, int height, int spacing)
   return image;
 }
 
-/// GridImage as the renderer's background texture.
-vtkSmartPointer<vtkTexture> GridTexture(int width, int height, int spacing)
+/// An image (GridImage) as the renderer's background texture.
+vtkSmartPointer<vtkTexture> BackgroundTexture(vtkImageData* image)
 {
   auto texture = vtkSmartPointer<vtkTexture>::New();
-  texture->SetInputData(GridImage(width, height, spacing));
+  texture->SetInputData(image);
   texture->InterpolateOff();
   texture->MipmapOff();
   texture->RepeatOff();
   texture->EdgeClampOn();
   return texture;
+}
+
+/// The mapper's volume image (GetLastVolumeImage: premultiplied RGBA, rows
+/// bottom first) composited over the background in float, as the exact image
+/// of scene-format.md: RGB = C + (1 - A) * background, where the background
+/// is `grid` pixel by pixel when given (8-bit RGB, rows bottom first) and the
+/// flat `background` otherwise; A stays the volume's opacity. Rows top first.
+std::vector<float> CompositeOverBackground(
+  vtkImageData* volume, const double background[3], vtkImageData* grid)
+{
+  int dims[3];
+  volume->GetDimensions(dims);
+  const int width = dims[0], height = dims[1];
+  const float* in = static_cast<const float*>(volume->GetScalarPointer());
+  const unsigned char* under =
+    grid ? static_cast<const unsigned char*>(grid->GetScalarPointer()) : nullptr;
+  std::vector<float> pixels(static_cast<size_t>(width) * height * 4);
+  for (int y = 0; y < height; ++y)
+  {
+    const size_t row = static_cast<size_t>(y) * width; // bottom first, as in VTK
+    float* out = pixels.data() + static_cast<size_t>(height - 1 - y) * width * 4;
+    for (int x = 0; x < width; ++x)
+    {
+      const float* c = in + 4 * (row + x);
+      const float transmitted = 1.0f - c[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const double b = under ? under[3 * (row + x) + k] / 255.0 : background[k];
+        out[4 * x + k] = c[k] + transmitted * static_cast<float>(b);
+      }
+      out[4 * x + 3] = c[3];
+    }
+  }
+  return pixels;
 }
 
 /// NumPy .npy v1.0: float32 little endian, shape (H, W, 4), C order.
@@ -1019,10 +1056,12 @@ int Run(const Options& opt)
   window->SetSize(opt.Size[0], opt.Size[1]);
   window->AddRenderer(renderer);
   window->SetWindowName("ptrender");
+  vtkSmartPointer<vtkImageData> grid; // --background-grid: the background, pixel by pixel
   if (opt.BackgroundGrid)
   {
+    grid = GridImage(opt.Size[0], opt.Size[1], 32);
     renderer->SetBackground(0, 0, 0);
-    renderer->SetBackgroundTexture(GridTexture(opt.Size[0], opt.Size[1], 32));
+    renderer->SetBackgroundTexture(BackgroundTexture(grid));
     renderer->TexturedBackgroundOn();
   }
   else
@@ -1076,6 +1115,9 @@ int Run(const Options& opt)
           ": set DISPLAY or run under xvfb-run");
     }
   }
+  // --raw: the volume's float image, read back from the mapper's buffer in
+  // the first frame only (the window has 8 bits per channel).
+  mapper->SetCaptureVolumeImage(!opt.Raw.empty());
   start = Clock::now();
   window->Render();
   window->WaitForCompletion();
@@ -1120,29 +1162,19 @@ int Run(const Options& opt)
   {
     start = Clock::now();
     const int w = opt.Size[0], h = opt.Size[1];
-    vtkNew<vtkFloatArray> rgba;
-    if (!window->GetRGBAPixelData(0, 0, w - 1, h - 1, /*front=*/0, rgba) ||
-      rgba->GetNumberOfValues() != static_cast<vtkIdType>(w) * h * 4)
+    vtkImageData* volumeImage = mapper->GetLastVolumeImage();
+    const int* dims = volumeImage->GetDimensions();
+    if (dims[0] != w || dims[1] != h || !volumeImage->GetScalarPointer())
     {
       diagnostics.Check(1, opt.Raw + ": ");
-      throw Error(1, opt.Raw + ": could not read the pixels back from the render window");
+      throw Error(1, opt.Raw + ": the mapper captured no float image of the volume");
     }
-    std::vector<float> pixels(static_cast<size_t>(w) * h * 4);
-    const float* src = rgba->GetPointer(0);
-    for (int row = 0; row < h; ++row) // OpenGL rows are bottom first
-    {
-      const float* in = src + static_cast<size_t>(h - 1 - row) * w * 4;
-      float* out = pixels.data() + static_cast<size_t>(row) * w * 4;
-      for (int x = 0; x < w; ++x)
-      {
-        out[4 * x + 0] = in[4 * x + 0];
-        out[4 * x + 1] = in[4 * x + 1];
-        out[4 * x + 2] = in[4 * x + 2];
-        out[4 * x + 3] = 1.0f; // composited over the opaque background
-      }
-    }
+    const std::vector<float> pixels =
+      CompositeOverBackground(volumeImage, tf.Background.data(), grid);
+    mapper->CaptureVolumeImageOff(); // --frames times the mapper without the readback
     WriteNpy(opt.Raw, pixels, w, h);
-    report << "ptrender: wrote " << opt.Raw << " (float32 " << h << " x " << w << " x 4) ["
+    report << "ptrender: wrote " << opt.Raw << " (float32 " << h << " x " << w
+           << " x 4, float over the background, A = the volume's opacity) ["
            << Fixed(Seconds(start)) << " s]" << std::endl;
   }
 

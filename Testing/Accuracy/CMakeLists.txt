@@ -33,11 +33,13 @@ foreach (scene IN ITEMS
 endforeach ()
 
 # ptrender --method reference: the same scene through the reference, its
-# --raw (A = 1 - T) and PNG, --frames, and agreement with the exact method.
+# --raw (A = 1 - T) and PNG, --frames, and agreement with the exact method
+# (raw_float: the two --raw in float).
 if (NOT PT_BUILD_PTRENDER)
   return ()
 endif ()
-foreach (case IN ITEMS builtin scene_files frames background_grid cell_scalars components errors)
+foreach (case IN ITEMS builtin raw_float scene_files frames background_grid cell_scalars components
+    errors)
   add_test(NAME Accuracy_ptrender_reference_${case}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTRenderReference.py"
       --ptrender "$<TARGET_FILE:ptrender>"

@@ -5,8 +5,10 @@ usage: TestPTRenderReference.py --ptrender EXE --output-dir DIR CASE
 
 Each case runs ptrender in its own folder DIR/CASE (created afresh). The
 reference's --raw is float32 H x W x 4 with RGB the composited pixel and
-A = 1 - T; its PNG is that RGB rounded to 8 bits. The same scene through the
-mapper's exact method (8-bit window) must agree with it: the scene files,
+A = 1 - T; its PNG is that RGB rounded to 8 bits. The mapper's --raw has the
+same convention, in float (its float buffer composited over the background),
+its PNG is the 8-bit window. The same scene through the mapper's exact
+method must agree with the reference, in 8 bits and (raw_float) in float: the scene files,
 the clipping range reset when camera.json has none, the background (and
 --background-grid), cell scalars and --component all reach both alike.
 Exit status: 0 pass, 1 fail. Run with the system Python (/usr/bin/python3:
@@ -99,8 +101,10 @@ def case_builtin(c):
     check("ray segments" in proc.stdout, "stdout lacks the reference's counts")
     check_reference_outputs(raw, png, (0, 0, 0))
     _, exact_raw, exact_png = c.render("exact")
-    check(np.array_equal(exact_png, np.round(exact_raw[..., :3] * 255).astype(np.uint8)),
-          "exact's PNG and raw differ")
+    # The raw is the float buffer composited in float, the PNG the window:
+    # over black, the same float rounded to 8 bits.
+    check(np.abs(exact_raw[..., :3] * 255.0 - exact_png).max() <= 0.51,
+          "exact's PNG is not its raw rounded to 8 bits")
     compare("exact against reference", exact_png, png, 50.0, 1.0 / 255.0)
 
 
@@ -128,6 +132,35 @@ def case_scene_files(c):
     # the method's accuracy (Accuracy_* do): a wrong clipping range or
     # background would cost far more.
     compare("exact against reference", exact_png, png, 45.0, 3.0 / 255.0)
+
+
+# The exact method's --raw against the reference's, in float. Measured on
+# llvmpipe (Mesa 22.3.6), built-in scene at 128 x 96, over its black
+# background and over the grid alike: largest |difference| 2.08e-5 in RGB,
+# 2.28e-5 in A (float32 on the GPU against the reference's 1e-8). The bound,
+# 1e-4, leaves a factor ~4 for other GPUs and is 1/39 of 1/255 = 3.9e-3, the
+# step the 8-bit window cannot resolve (classic's --raw is off by 3.6e-2).
+RAW_FLOAT_MAX_ERROR = 1e-4
+
+
+def case_raw_float(c):
+    """--raw of the exact method (its float buffer, composited in float) against --raw of the
+    reference: the same convention, RGB = C + T * background and A = 1 - T, far below 1/255."""
+    for args in ((), ("--background-grid",)):
+        _, ref_raw, _ = c.render("reference", *args)
+        _, exact_raw, _ = c.render("exact", *args)
+        alpha = exact_raw[..., 3]
+        check(not np.all(alpha == 1), "exact's raw A is 1 everywhere: the window, not the volume")
+        check(alpha.min() == 0 and alpha.max() > 0.05,
+              "exact's raw A in [%g, %g]: not the volume's opacity" % (alpha.min(), alpha.max()))
+        d = np.abs(exact_raw.astype(np.float64) - ref_raw.astype(np.float64))
+        print("%s: largest |exact - reference| RGB %.3e, A %.3e (1/255 = %.3e)"
+              % (" ".join(args) or "built-in background", d[..., :3].max(), d[..., 3].max(),
+                 1 / 255))
+        check(d[..., :3].max() < RAW_FLOAT_MAX_ERROR,
+              "RGB differs by %.3e >= %.1e" % (d[..., :3].max(), RAW_FLOAT_MAX_ERROR))
+        check(d[..., 3].max() < RAW_FLOAT_MAX_ERROR,
+              "A differs by %.3e >= %.1e" % (d[..., 3].max(), RAW_FLOAT_MAX_ERROR))
 
 
 def case_frames(c):

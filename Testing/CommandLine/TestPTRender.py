@@ -119,17 +119,22 @@ class Context(RunContext):
         raw = self.path("raw-%d.npy" % len(os.listdir(self.dir)))
         proc = self.expect_success(list(args) + ["--size", size[0], size[1], "--raw", raw,
                                                  "--output", raw[:-4] + ".png"])
-        image = load_window_npy(raw, size)
+        image = load_mapper_npy(raw, size)
         if background is not None:
             check_not_background(image, background)
         return proc, image
 
 
-def load_window_npy(path, size):
-    """The --raw of a mapper's frame: the window's pixels, so RGB in [0, 1] and A = 1."""
+def load_mapper_npy(path, size):
+    """The --raw of a mapper's frame: its float image of the volume composited over the
+    background in float, so RGB in [0, 1] (to float rounding) and A the volume's opacity
+    in [0, 1] (no longer 1 everywhere: that was the opaque 8-bit window)."""
     image = load_npy(path, size)
-    check(image[..., :3].min() >= 0 and image[..., :3].max() <= 1, "raw RGB outside [0, 1]")
-    check(np.all(image[..., 3] == 1), "raw alpha is not 1 everywhere")
+    eps = 1e-6
+    check(image[..., :3].min() >= -eps and image[..., :3].max() <= 1 + eps,
+          "raw RGB outside [0, 1]")
+    check(image[..., 3].min() >= -eps and image[..., 3].max() <= 1 + eps,
+          "raw alpha outside [0, 1]")
     return image
 
 
@@ -327,9 +332,13 @@ def case_default_scene(c):
     check(proc.stderr == "", "stderr is not empty")
     png = load_png(c.path("ptrender.png"))
     check(png.shape == (150, 200, 3), "PNG shape %s" % (png.shape,))
-    raw = load_window_npy(c.path("star.npy"), (200, 150))
+    raw = load_mapper_npy(c.path("star.npy"), (200, 150))
+    # Over black the window stores the float buffer rounded to 8 bits.
     check(np.abs(raw[..., :3] * 255.0 - png.astype(np.float32)).max() <= 0.51,
           "--raw and the PNG disagree")
+    alpha = raw[..., 3]
+    check(alpha.max() > 0.05 and alpha.min() == 0.0, "raw alpha is not the volume's opacity "
+          "(max %g, min %g)" % (alpha.max(), alpha.min()))
     check_not_background(raw, (0, 0, 0), fraction=0.02)
 
 
