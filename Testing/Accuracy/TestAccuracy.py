@@ -21,9 +21,16 @@ Metrics on the 8-bit RGB images composited over the background (values / 255
 in [0, 1]; the reference rounded to 8 bits like the window): RMSE, PSNR
 (peak 1) and the largest per-pixel, per-channel error. Asserted for EXACT:
 PSNR >= 50 dB and largest error < 2/255. For CLASSIC and VTK's mapper the
-metrics are printed, and only checked to be finite. Every image, and |error|
-x 10 of each method, is written to DIR/SCENE/ for inspection; one line
-"ACCURACY {json}" per scene summarizes the numbers.
+metrics are printed, and only checked to be finite. For our mapper's methods
+the same metrics in float too ("float" in the printed line and the json):
+the mapper's own float image of the volume (CaptureVolumeImage,
+GetLastVolumeImage) composited in float over the background (over the opaque
+layer's colour where there are opaque actors, as the window does), against
+the reference's float RGB, unrounded; the 8-bit window cannot show errors
+below 1/255, this can. Asserted for EXACT: largest float error < 0.5/255.
+(The capture adds its readback to the mapper's render time printed.)
+Every image, and |error| x 10 of each method, is written to DIR/SCENE/ for
+inspection; one line "ACCURACY {json}" per scene summarizes the numbers.
 
 Scenes: builtin, builtin_dense (unit distance / 10: ten times the
 extinction, the transfer function's shape unchanged), builtin_opacity_one
@@ -51,6 +58,15 @@ SKIP = 125
 # The issue's thresholds for the exact method. Not to be loosened.
 EXACT_MIN_PSNR = 50.0
 EXACT_MAX_ERROR = 2.0 / 255.0
+# The exact method's float image (composited in float) against the reference,
+# unrounded. Measured on llvmpipe (Mesa 22.3.6) at the sizes here, largest
+# error: boundary_layer 9.4e-4 (its 1/1000-thick cells in float32), every
+# other scene 1.7e-4 or less (fertility 1.7e-4, spx 1.6e-4, comb 8.8e-5,
+# bluntfin 4.1e-5, the built-in scenes 3.2e-5 and less, opaque_sphere
+# 1.7e-5). Half an 8-bit step bounds them all with a factor 2 to spare: the
+# float image is within rounding of the exact one everywhere, which the
+# 8-bit assertion above cannot see.
+EXACT_FLOAT_MAX_ERROR = 0.5 / 255.0
 
 
 def fail(message):
@@ -438,7 +454,9 @@ def make_window(scene):
 
 
 def render_volume(scene, mapper, label):
-    """Renders the volume (and the actors) with `mapper`; returns (RGB uint8, seconds)."""
+    """Renders the volume (and the actors) with `mapper`; returns (RGB uint8, seconds, volume):
+    volume is our mapper's float image of the volume alone (premultiplied RGBA (H, W, 4), row 0
+    at the top; None for other mappers)."""
     renderer, window = make_window(scene)
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
@@ -447,11 +465,14 @@ def render_volume(scene, mapper, label):
     for actor in scene.actors:
         renderer.AddActor(actor)
     clipping = scene.camera.GetClippingRange()
+    ours = isinstance(mapper, pt.vtkPTVolumeMapper)
+    if ours:
+        mapper.CaptureVolumeImageOn()
     start = time.perf_counter()
     window.Render()
     window.WaitForCompletion()
     seconds = time.perf_counter() - start
-    if isinstance(mapper, pt.vtkPTVolumeMapper):
+    if ours:
         # The A-buffer starts at 8 fragments a pixel and grows from the last
         # frame's count: a first frame that needs more is drawn in cell order
         # (GetLastFrameFellBack). Draw again until it fits (the budget, 512
@@ -468,8 +489,15 @@ def render_volume(scene, mapper, label):
         check(not mapper.GetLastFrameFellBack(), "%s: the A-buffer still overflows" % label)
     check(scene.camera.GetClippingRange() == clipping, "%s: the clipping range changed" % label)
     _, rgb = grab(window, scene.size)
+    volume = None
+    if ours:
+        image = mapper.GetLastVolumeImage()
+        w, h = scene.size
+        check(image.GetDimensions()[:2] == (w, h), "%s: no float image of the volume" % label)
+        volume = vtk.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[::-1]
+        volume = volume.astype(np.float64)
     window.Finalize()
-    return rgb, seconds
+    return rgb, seconds, volume
 
 
 def pt_mapper(scene, method, ordering=None):
@@ -530,9 +558,10 @@ def to_8bit(rgb):
     return np.round(np.clip(rgb, 0.0, 1.0) * 255.0).astype(np.uint8)
 
 
-def metrics(image, reference):
-    """RMSE, PSNR (peak 1), largest error, count of pixels off by >= 2/255, on 8-bit RGB."""
-    d = np.abs(image.astype(np.float64) - reference.astype(np.float64)) / 255.0
+def metrics(image, reference, scale=255.0):
+    """RMSE, PSNR (peak 1), largest error, count of pixels off by >= 2/255, on RGB in [0, scale]:
+    8-bit, or float with scale 1."""
+    d = np.abs(image.astype(np.float64) - reference.astype(np.float64)) / scale
     rmse = float(np.sqrt(np.mean(d ** 2)))
     psnr = float("inf") if rmse == 0 else 20.0 * math.log10(1.0 / rmse)
     per_pixel = d.max(axis=2)
@@ -559,10 +588,15 @@ def error_image(image, reference):
 
 
 def describe(name, m, seconds):
-    return ("  %-26s PSNR %7.2f dB  RMSE %.6f  max %.4f (%5.1f/255)  pixels >= 2/255: %6d  "
+    line = ("  %-26s PSNR %7.2f dB  RMSE %.6f  max %.4f (%5.1f/255)  pixels >= 2/255: %6d  "
             "worst at row %d col %d  [%.3f s]"
             % (name, m["psnr"], m["rmse"], m["max"], 255 * m["max"], m["bad_pixels"],
                m["worst"][0], m["worst"][1], seconds))
+    f = m.get("float")
+    if f is not None:
+        line += ("  float: PSNR %7.2f dB  RMSE %.3e  max %.3e (%.4f/255) at row %d col %d"
+                 % (f["psnr"], f["rmse"], f["max"], 255 * f["max"], f["worst"][0], f["worst"][1]))
+    return line
 
 
 # --- main ---------------------------------------------------------------------
@@ -620,8 +654,12 @@ def main():
     bg8 = to_8bit(np.asarray(scene.background, dtype=np.float64))
     if layer is not None:
         base = to_8bit(color_pixels / 255.0)
+        # What the volume is composited over: the opaque layer's colour, as
+        # the reference has it (and the window holds it).
+        under = color_pixels / 255.0
     else:
         base = np.broadcast_to(bg8, ref8.shape)
+        under = np.broadcast_to(np.asarray(scene.background, dtype=np.float64), ref8.shape)
     differs = np.abs(ref8.astype(np.int32) - base.astype(np.int32)).max(axis=2) > 4
     alpha = ref_rgba[..., 3]
     saturated = float(np.mean(ref8.min(axis=2) >= 250))
@@ -652,7 +690,7 @@ def main():
     print("  against the reference (vtk_pt against the linear-tau reference):")
     for name, make, linear_tau in runs:
         mapper = make()
-        rgb, seconds = render_volume(scene, mapper, name)
+        rgb, seconds, volume = render_volume(scene, mapper, name)
         extra = ""
         if isinstance(mapper, pt.vtkPTVolumeMapper):
             seconds = mapper.GetLastRenderTime()
@@ -665,6 +703,10 @@ def main():
             extra += ")"
             m_ordering = M.GetOrderingName(used)
         m = metrics(rgb, lt8 if linear_tau else ref8)
+        if volume is not None:
+            # In float: RGB = C + (1 - A) * what lies behind, against the reference unrounded.
+            composited = volume[..., :3] + (1.0 - volume[..., 3:4]) * under
+            m["float"] = metrics(composited, ref_rgba[..., :3], scale=1.0)
         m["seconds"] = seconds
         if isinstance(mapper, pt.vtkPTVolumeMapper):
             m["ordering"] = m_ordering
@@ -682,7 +724,12 @@ def main():
                                     "max_255": round(255 * v["max"], 2), "rmse": v["rmse"],
                                     "bad_pixels": v["bad_pixels"],
                                     "seconds": round(v["seconds"], 4)},
-                                   **({"ordering": v["ordering"]} if "ordering" in v else {}))
+                                   **({"ordering": v["ordering"]} if "ordering" in v else {}),
+                                   **({"float": {"psnr": round(v["float"]["psnr"], 2),
+                                                 "rmse": v["float"]["rmse"],
+                                                 "max": v["float"]["max"],
+                                                 "max_255": round(255 * v["float"]["max"], 4)}}
+                                      if "float" in v else {}))
                            for k, v in results.items()}}
     print("ACCURACY " + json.dumps(summary))
 
@@ -691,13 +738,17 @@ def main():
     if m.get("ordering") != expected:
         print("note: automatic ordering used %s on this %s mesh (expected %s)"
               % (m.get("ordering"), "convex" if scene.convex else "non-convex", expected))
-    print("asserted: %s, ordering %s (PSNR >= %g dB, largest error < %g/255)"
-          % (exact_main, m.get("ordering"), EXACT_MIN_PSNR, 255 * EXACT_MAX_ERROR))
+    print("asserted: %s, ordering %s (PSNR >= %g dB, largest error < %g/255; in float, "
+          "largest error < %g/255)" % (exact_main, m.get("ordering"), EXACT_MIN_PSNR,
+                                       255 * EXACT_MAX_ERROR, 255 * EXACT_FLOAT_MAX_ERROR))
     check(m["psnr"] >= EXACT_MIN_PSNR,
           "%s: PSNR %.2f dB < %g dB" % (exact_main, m["psnr"], EXACT_MIN_PSNR))
     check(m["max"] < EXACT_MAX_ERROR,
           "%s: largest error %.4f (%g/255) >= %g/255"
           % (exact_main, m["max"], 255 * m["max"], 255 * EXACT_MAX_ERROR))
+    check(m["float"]["max"] < EXACT_FLOAT_MAX_ERROR,
+          "%s: largest float error %.3e (%.4f/255) >= %g/255"
+          % (exact_main, m["float"]["max"], 255 * m["float"]["max"], 255 * EXACT_FLOAT_MAX_ERROR))
     print("PASS")
     return 0
 
