@@ -10,11 +10,11 @@ set(classes
 set(exported_headers
   ptFaceAdjacency.h
   ptViewpoint.h
-  ptVisibilityGraph.h)
+  ptMPVOOrdering.h)
 set(sources
   ptFaceAdjacency.cxx
   ptViewpoint.cxx
-  ptVisibilityGraph.cxx)
+  ptMPVOOrdering.cxx)
 
 vtk_module_add_module(PT::Filters
   CLASSES         ${classes}

@@ -1,7 +1,7 @@
 #include "vtkPTMPVOSort.h"
 
 #include "ptFaceAdjacency.h"
-#include "ptVisibilityGraph.h"
+#include "ptMPVOOrdering.h"
 
 #include "ptViewpoint.h"
 #include "vtkCamera.h"

@@ -76,7 +76,7 @@
  * reverses it). GetOrder()/GetOrderSize() give the whole order at once, like
  * vtkPTCellCentroidSort.
  *
- * @sa vtkPTCellCentroidSort ptFaceAdjacency.h ptVisibilityGraph.h
+ * @sa vtkPTCellCentroidSort ptFaceAdjacency.h ptMPVOOrdering.h
  */
 #ifndef vtkPTMPVOSort_h
 #define vtkPTMPVOSort_h

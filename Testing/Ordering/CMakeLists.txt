@@ -1,6 +1,15 @@
 # Tests of the visibility orderings (vtkPTMPVOSort, ptFaceAdjacency.h,
-# ptVisibilityGraph.h, and vtkPTCellCentroidSort for comparison): plain
-# executables, no OpenGL. The brute-force checker is pt::CountOrderViolations.
+# ptMPVOOrdering.h, and vtkPTCellCentroidSort for comparison): plain
+# executables, no OpenGL. What an order gets wrong is measured by the
+# brute-force checker pt::CountOrderViolations (ptOrderChecker.h), test
+# code in a small library of its own that every ordering test links.
+add_library(ptOrderChecker STATIC ptOrderChecker.cxx ptOrderChecker.h)
+target_link_libraries(ptOrderChecker PUBLIC PT::Filters VTK::CommonCore)
+target_include_directories(ptOrderChecker PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
+set(pt_ordering_tests
+  OrderingTestChecker OrderingTestConvex OrderingTestNonConvex OrderingTestCycles
+  OrderingTestFaceAdjacency OrderingTestRealData)
 pt_add_cxx_test(NAME OrderingTestChecker SOURCES OrderingTestChecker.cxx LABELS ordering)
 pt_add_cxx_test(NAME OrderingTestConvex SOURCES OrderingTestConvex.cxx
   LIBS VTK::FiltersCore VTK::CommonTransforms LABELS ordering)
@@ -16,4 +25,9 @@ pt_add_cxx_test(NAME OrderingTestRealData SOURCES OrderingTestRealData.cxx
 # benchmarks, never by timed tests). build/bin/tests/OrderingBenchmark.
 if (PT_BUILD_BENCHMARK)
   pt_add_cxx_test(NAME OrderingBenchmark SOURCES OrderingBenchmark.cxx EXECUTABLE_ONLY)
+  list(APPEND pt_ordering_tests OrderingBenchmark)
 endif ()
+
+foreach (test IN LISTS pt_ordering_tests)
+  target_link_libraries(${test} PRIVATE ptOrderChecker)
+endforeach ()

@@ -8,7 +8,8 @@
 
 #include "ptTestSupport.h" // Check, ExitCode, EventCounter
 
-#include "ptVisibilityGraph.h"
+#include "ptMPVOOrdering.h"
+#include "ptOrderChecker.h"
 #include "vtkPTTetrahedralize.h"
 
 #include "vtkCamera.h"
