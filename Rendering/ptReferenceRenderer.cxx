@@ -776,6 +776,7 @@ bool ReferenceRenderer::Render(std::string& error)
 {
   const auto start = std::chrono::steady_clock::now();
   this->Statistics = ReferenceStatistics();
+  this->Aborted = false;
   if (!this->Mesh)
   {
     error = "no mesh";
@@ -901,8 +902,9 @@ bool ReferenceRenderer::Render(std::string& error)
         }
       }
     }
-    // 3. Trace the pixels of each tile.
-    vtkSMPTools::For(0, numTiles, 1, [&](int begin, int end) {
+    // 3. Trace the pixels of each tile: in one go, or in chunks with the
+    // progress callback between them, on this thread.
+    auto trace = [&](int begin, int end) {
       std::vector<Segment> segs;
       std::int64_t localSegments = 0, localPieces = 0;
       for (int tile = begin; tile < end; ++tile)
@@ -964,7 +966,31 @@ bool ReferenceRenderer::Render(std::string& error)
       }
       segments += localSegments;
       pieces += localPieces;
-    });
+    };
+    if (!this->Progress)
+    {
+      vtkSMPTools::For(0, numTiles, 1, trace);
+      return;
+    }
+    const int perChunk = 16 * std::max(1, this->Statistics.Threads);
+    const int chunks = std::max(1, std::min(100, numTiles / perChunk));
+    if (!this->Progress(0.0))
+    {
+      this->Aborted = true;
+      return;
+    }
+    const auto tile = [&](int k) {
+      return static_cast<int>(static_cast<std::int64_t>(numTiles) * k / chunks);
+    };
+    for (int k = 0; k < chunks; ++k)
+    {
+      vtkSMPTools::For(tile(k), tile(k + 1), 1, trace);
+      if (!this->Progress(static_cast<double>(k + 1) / chunks) && k + 1 < chunks)
+      {
+        this->Aborted = true;
+        return;
+      }
+    }
   };
 
   const std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "";
@@ -979,6 +1005,14 @@ bool ReferenceRenderer::Render(std::string& error)
     vtkSMPTools::LocalScope(vtkSMPTools::Config(this->Threads, backend, false), work);
   }
 
+  if (this->Aborted)
+  {
+    this->Image.clear();
+    this->Statistics.Seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    error = "aborted";
+    return false;
+  }
   std::int64_t kept = 0;
   for (unsigned char k : keep)
   {

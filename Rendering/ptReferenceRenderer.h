@@ -63,6 +63,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -244,7 +245,23 @@ public:
   /// (Debian's default), Render() uses the STDThread backend in a local scope.
   void SetNumberOfThreads(int n) { this->Threads = n; }
 
-  /// Renders; false with `error` set on bad input.
+  /**
+   * Progress and abort. When set, the pixels are traced in about 100
+   * chunks of tiles (fewer for small images: at least 16 tiles per thread a
+   * chunk) and the callback is called on the thread that called Render(),
+   * never on a worker: with 0 before the first chunk, then with the
+   * fraction of the tiles done after each one (1 after the last). Returning
+   * false stops the render before the next chunk: Render() then returns
+   * false with `error` "aborted", WasAborted() is true and the image is
+   * empty (no partial image). An empty callback (default) traces every tile
+   * in one vtkSMPTools::For.
+   */
+  using ProgressCallback = std::function<bool(double fraction)>;
+  void SetProgressCallback(ProgressCallback callback) { this->Progress = std::move(callback); }
+  /// True when the last Render() was stopped by the progress callback.
+  bool WasAborted() const { return this->Aborted; }
+
+  /// Renders; false with `error` set on bad input or when aborted.
   bool Render(std::string& error);
 
   int GetWidth() const { return this->Width; }
@@ -273,6 +290,8 @@ private:
   std::vector<double> DepthLimits;
   std::vector<double> PixelBackground;
   int Threads = 0;
+  ProgressCallback Progress;
+  bool Aborted = false;
   std::vector<double> Image;
   ReferenceStatistics Statistics;
 };

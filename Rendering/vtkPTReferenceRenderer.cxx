@@ -8,6 +8,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -345,7 +346,27 @@ bool vtkPTReferenceRenderer::UpdateMesh()
 }
 
 //------------------------------------------------------------------------------
+void vtkPTReferenceRenderer::UpdateProgress(double amount)
+{
+  this->Progress = amount;
+  this->InvokeEvent(vtkCommand::ProgressEvent, &amount);
+}
+
+//------------------------------------------------------------------------------
 int vtkPTReferenceRenderer::Render()
+{
+  this->AbortExecute = 0;
+  this->LastRenderAborted = false;
+  this->UpdateProgress(0.0);
+  const int ok = this->RenderImage();
+  if (!this->LastRenderAborted)
+  {
+    this->UpdateProgress(1.0);
+  }
+  return ok;
+}
+
+int vtkPTReferenceRenderer::RenderImage()
 {
   Internals& impl = *this->Impl;
   if (!this->UpdateMesh())
@@ -407,12 +428,37 @@ int vtkPTReferenceRenderer::Render()
   {
     return 0;
   }
-  if (!renderer.Render(error))
+  if (this->HasObserver(vtkCommand::ProgressEvent))
+  {
+    // The first and last events are Render()'s; abort is checked between chunks.
+    renderer.SetProgressCallback([this](double fraction) {
+      if (fraction > 0.0 && fraction < 1.0)
+      {
+        this->UpdateProgress(fraction);
+      }
+      return !this->AbortExecute;
+    });
+  }
+  else
+  {
+    renderer.SetProgressCallback(nullptr);
+  }
+  const bool rendered = renderer.Render(error);
+  impl.Statistics = renderer.GetStatistics();
+  if (renderer.WasAborted())
+  {
+    // No image rather than a partial one (nor the previous frame's).
+    this->LastRenderAborted = true;
+    impl.Image = nullptr;
+    impl.ImageData = nullptr;
+    impl.ImageSize[0] = impl.ImageSize[1] = 0;
+    return 0;
+  }
+  if (!rendered)
   {
     vtkErrorMacro("Cannot render: " << error << ".");
     return 0;
   }
-  impl.Statistics = renderer.GetStatistics();
 
   const int W = this->Size[0];
   const int H = this->Size[1];
@@ -508,4 +554,7 @@ void vtkPTReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
      << this->Impl->OpaqueDepth.Get() << "\n";
   os << indent << "RelativeTolerance: " << this->RelativeTolerance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "AbortExecute: " << (this->AbortExecute ? "On" : "Off") << "\n";
+  os << indent << "Progress: " << this->Progress << "\n";
+  os << indent << "LastRenderAborted: " << (this->LastRenderAborted ? "true" : "false") << "\n";
 }

@@ -36,6 +36,19 @@
  * Computation is in double precision; RelativeTolerance is the error target
  * of each piece's quadrature; NumberOfThreads bounds vtkSMPTools' threads
  * (0: all; the STDThread backend is used when VTK's default is Sequential).
+ *
+ * Progress and abort, as a vtkAlgorithm reports them: every Render() resets
+ * AbortExecute, invokes vtkCommand::ProgressEvent with a double (call data)
+ * of 0, then after each of about 100 chunks of the image (fewer on small
+ * images) the fraction of the image traced, and 1 at the end unless
+ * aborted; GetProgress() holds the last value. The events come from the
+ * thread that called Render(), between vtkSMPTools loops, never from a
+ * worker. Setting AbortExecute (from a ProgressEvent observer, or another
+ * thread) stops the render at the next chunk: Render() returns 0 without an
+ * error, GetLastRenderAborted() is true and GetImage() / GetImageData() are
+ * empty (no partial image). Without a ProgressEvent observer the image is
+ * traced in one loop (no chunks); AbortExecute set before Render() is reset
+ * by it, as vtkAlgorithm's executive does.
  */
 #ifndef vtkPTReferenceRenderer_h
 #define vtkPTReferenceRenderer_h
@@ -43,6 +56,7 @@
 #include "vtkObject.h"
 #include "vtkPTRenderingModule.h" // For export macro
 
+#include <atomic> // For std::atomic
 #include <memory> // For std::unique_ptr
 
 class vtkCamera;
@@ -154,8 +168,30 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
-  /// Renders. Returns 1 on success, 0 (with an error) on bad input.
+  /**
+   * Renders. Returns 1 on success, 0 with an error on bad input, 0 without
+   * one when aborted (GetLastRenderAborted()).
+   */
   int Render();
+
+  ///@{
+  /**
+   * Set to stop the current Render() at its next chunk (see the class
+   * description); Render() resets it to 0 when it starts.
+   */
+  vtkSetMacro(AbortExecute, vtkTypeBool);
+  vtkGetMacro(AbortExecute, vtkTypeBool);
+  vtkBooleanMacro(AbortExecute, vtkTypeBool);
+  ///@}
+
+  /// The last progress reported, in [0, 1].
+  vtkGetMacro(Progress, double);
+
+  /// Sets Progress and invokes vtkCommand::ProgressEvent with it (vtkAlgorithm's UpdateProgress).
+  void UpdateProgress(double amount);
+
+  /// True when the last Render() was stopped through AbortExecute.
+  vtkGetMacro(LastRenderAborted, bool);
 
   /// Height * Width RGBA tuples, row 0 at the top; empty before a successful Render().
   vtkFloatArray* GetImage();
@@ -177,6 +213,7 @@ protected:
 
   bool UpdateMesh();
   bool UpdateOpaqueLayer(vtkCamera* camera);
+  int RenderImage();
 
   vtkUnstructuredGrid* Input = nullptr;
   char* ScalarArrayName = nullptr;
@@ -188,6 +225,9 @@ protected:
   double Background[3] = { 0.0, 0.0, 0.0 };
   double RelativeTolerance = 1e-8;
   int NumberOfThreads = 0;
+  std::atomic<vtkTypeBool> AbortExecute{ 0 }; // set from any thread, read between chunks
+  double Progress = 0.0;
+  bool LastRenderAborted = false;
 
 private:
   vtkPTReferenceRenderer(const vtkPTReferenceRenderer&) = delete;

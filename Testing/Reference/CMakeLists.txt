@@ -8,7 +8,8 @@ foreach (test IN ITEMS
     TestReferenceTwoBodies      # 5: two separated bodies along the rays, in order
     TestReferenceRobustness     # shared faces, edges, vertices; binning against brute force
     TestReferenceOpaqueLayer    # opaque geometry: per-pixel depth limits and background
-    TestReferenceWrapper)       # vtkPTReferenceRenderer: errors, orientation
+    TestReferenceWrapper        # vtkPTReferenceRenderer: errors, orientation
+    TestReferenceProgress)      # vtkPTReferenceRenderer: progress events, abort
   pt_add_cxx_test(NAME ${test} SOURCES ${test}.cxx LABELS "reference;unit")
 endforeach ()
 
