@@ -78,15 +78,18 @@ constexpr vtkIdType CellsPerBatch = 1 << 18;
 // last) fills the buffers with the primitives of slots [first, last) and
 // says whether there is anything to draw; draw() draws them, and the driver
 // is let start on them while the next batch is made. Making counts to
-// makeTime (the decompose stage).
-template <typename Make, typename Draw>
-void InBatches(vtkIdType numCells, double& makeTime, Make make, Draw draw)
+// makeTime (the decompose stage). After each batch goOn(fraction of the
+// cells done) reports progress and, between two batches, says whether to go
+// on (abort); returns false when it stopped the frame.
+template <typename Make, typename Draw, typename GoOn>
+bool InBatches(vtkIdType numCells, double& makeTime, Make make, Draw draw, GoOn goOn)
 {
   vtkNew<vtkTimerLog> timer;
   for (vtkIdType first = 0; first < numCells; first += CellsPerBatch)
   {
+    const vtkIdType last = std::min(numCells, first + CellsPerBatch);
     timer->StartTimer();
-    const bool any = make(first, std::min(numCells, first + CellsPerBatch));
+    const bool any = make(first, last);
     timer->StopTimer();
     makeTime += timer->GetElapsedTime();
     if (any)
@@ -94,7 +97,12 @@ void InBatches(vtkIdType numCells, double& makeTime, Make make, Draw draw)
       draw();
       glFlush();
     }
+    if (!goOn(static_cast<double>(last) / static_cast<double>(numCells)) && last < numCells)
+    {
+      return false;
+    }
   }
+  return true;
 }
 }
 
@@ -957,7 +965,8 @@ bool vtkPTVolumeMapper::DrawTriangles(vtkRenderer* ren)
     // The A-buffer; a second try when the lists outgrew their storage but
     // the budget allows more.
     bool resolved = false;
-    for (int attempt = 0; orderIndependent && !resolved && !this->LastFrameFellBack && attempt < 2;
+    for (int attempt = 0; orderIndependent && !resolved && !this->LastFrameFellBack &&
+         !this->LastRenderAborted && attempt < 2;
          ++attempt)
     {
       if (!this->BeginABuffer(width, height))
@@ -968,13 +977,13 @@ bool vtkPTVolumeMapper::DrawTriangles(vtkRenderer* ren)
       ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       ok = this->Method == EXACT ? this->DrawExact(ren) : this->DrawClassic(ren);
       ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-      resolved = ok && this->ResolveABuffer(ren, width, height);
+      resolved = ok && !this->LastRenderAborted && this->ResolveABuffer(ren, width, height);
     }
-    if (orderIndependent && !resolved)
+    if (orderIndependent && !resolved && !this->LastRenderAborted)
     {
       this->LastFrameFellBack = true;
     }
-    if (this->LastFrameFellBack || !orderIndependent)
+    if ((this->LastFrameFellBack || !orderIndependent) && !this->LastRenderAborted)
     {
       // Cell order (also the fallback when the A-buffer overflowed).
       ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
@@ -982,9 +991,9 @@ bool vtkPTVolumeMapper::DrawTriangles(vtkRenderer* ren)
     }
   }
   ostate->PopFramebufferBindings();
-  if (!ok)
+  if (!ok || this->LastRenderAborted)
   {
-    return false;
+    return ok; // an aborted frame shows none of the volume, not part of it
   }
 
   // Composite over the render window (its viewport was restored above).
@@ -1025,6 +1034,29 @@ bool vtkPTVolumeMapper::DrawTriangles(vtkRenderer* ren)
 // Section 2.6 for the classic method: the triangles carry colour and opacity
 // per vertex, Gouraud shaded; the hardware depth test against the opaque
 // scene's depth (section 4) keeps what lies behind opaque surfaces out.
+//------------------------------------------------------------------------------
+// After a batch: progress, then, unless it was the last (fraction 1), the
+// render window's abort check (its AbortCheckEvent, at most 5 a second) and
+// the mapper's AbortExecute. Observers may render or change the context, so
+// the framebuffer bindings are saved around them and the batches' program is
+// bound again.
+bool vtkPTVolumeMapper::ContinueFrame(
+  vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  this->UpdateProgress(fraction);
+  const bool abort = fraction < 1.0 && (renWin->CheckAbortStatus() || this->CheckAbort());
+  renWin->MakeCurrent();
+  ostate->PopFramebufferBindings();
+  renWin->GetShaderCache()->ReadyShaderProgram(program);
+  if (abort)
+  {
+    this->LastRenderAborted = true;
+  }
+  return !abort;
+}
+
 bool vtkPTVolumeMapper::DrawClassic(vtkRenderer* ren)
 {
   Internals& impl = *this->Impl;
@@ -1055,7 +1087,8 @@ bool vtkPTVolumeMapper::DrawClassic(vtkRenderer* ren)
       impl.VBO->Upload(impl.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
       impl.IBO->Upload(impl.Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
       this->DrawBatch(program, abuffer);
-    });
+    },
+    [&](double fraction) { return this->ContinueFrame(renWin, program, fraction); });
   return true;
 }
 
@@ -1505,7 +1538,8 @@ bool vtkPTVolumeMapper::DrawExact(vtkRenderer* ren)
       glDrawArrays(
         GL_TRIANGLES, 0, static_cast<GLsizei>(impl.ExactVertices.size() / ExactVertexFloats));
       impl.ExactVAO->Release();
-    });
+    },
+    [&](double fraction) { return this->ContinueFrame(renWin, program, fraction); });
 
   impl.SceneDepth->Deactivate();
   impl.TransferValueTexture->Deactivate();
@@ -1659,6 +1693,9 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkNew<vtkTimerLog> total;
   total->StartTimer();
   this->NumberOfTrianglesDrawn = 0;
+  // As vtkAlgorithm's executive does before each execution.
+  this->AbortExecute = 0;
+  this->LastRenderAborted = false;
   if (this->BlendMode != COMPOSITE_BLEND)
   {
     vtkErrorMacro("Only composite blending is supported: projected tetrahedra composite "

@@ -51,6 +51,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkVisibilitySort;
 
@@ -219,6 +220,19 @@ public:
   vtkIdType GetNumberOfDegenerateCells() const { return this->NumberOfDegenerateCells; }
   ///@}
 
+  /**
+   * True when the last Render stopped early. After each batch of cells
+   * (262,144 tetrahedra) the mapper reports progress (ProgressEvent, the
+   * fraction of the cells drawn, 1 after the last batch; the pipeline's own
+   * 0 and 1 for the input's update come first), and between two batches it
+   * asks the render window's CheckAbortStatus (AbortRender, and its
+   * AbortCheckEvent observers, which VTK calls at most 5 times a second)
+   * and its own CheckAbort (AbortExecute, reset by every Render). An
+   * aborted frame composites none of the volume and leaves the OpenGL state
+   * as it found it.
+   */
+  bool GetLastRenderAborted() const { return this->LastRenderAborted; }
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -251,6 +265,7 @@ protected:
   vtkIdType NumberOfTransparentCells = 0;
   vtkIdType NumberOfCellsOutsideView = 0;
   vtkIdType NumberOfDegenerateCells = 0;
+  bool LastRenderAborted = false;
 
   bool UpdateMesh();
   bool UpdateColors(vtkVolume* vol);
@@ -263,6 +278,7 @@ protected:
   void SelectExactPrimitives(vtkRenderer* ren);
   void SelectExactBatch(vtkRenderer* ren, vtkIdType first, vtkIdType last);
   bool DrawTriangles(vtkRenderer* ren);
+  bool ContinueFrame(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction);
   bool DrawClassic(vtkRenderer* ren);
   bool DrawExact(vtkRenderer* ren);
   bool BeginABuffer(int width, int height);

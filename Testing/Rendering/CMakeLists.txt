@@ -13,3 +13,7 @@ endforeach ()
 
 pt_add_cxx_test(NAME RenderingPTMapperInput SOURCES TestPTMapperInput.cxx LABELS rendering
   LIBS VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::FiltersGeneral VTK::ImagingCore)
+
+# Progress and abort between the mapper's batches of cells.
+pt_add_cxx_test(NAME RenderingPTMapperAbort SOURCES TestPTMapperAbort.cxx LABELS rendering
+  LIBS VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::glew VTK::opengl)
