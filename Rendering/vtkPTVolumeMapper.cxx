@@ -562,6 +562,11 @@ void vtkPTVolumeMapper::UpdateWorldPoints(vtkVolume* vol)
 
 }
 
+vtkPTMPVOSort* vtkPTVolumeMapper::GetMPVOSort()
+{
+  return this->Impl->MPVOSort;
+}
+
 //------------------------------------------------------------------------------
 bool vtkPTVolumeMapper::SortCells(vtkRenderer* ren, vtkVolume* vol)
 {

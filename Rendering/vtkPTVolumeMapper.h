@@ -52,6 +52,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkOpenGLRenderWindow;
+class vtkPTMPVOSort;
 class vtkShaderProgram;
 class vtkVisibilitySort;
 
@@ -173,6 +174,12 @@ public:
    */
   void SetVisibilitySort(vtkVisibilitySort* sort);
   vtkGetObjectMacro(VisibilitySort, vtkVisibilitySort);
+  /**
+   * The mapper's own MPVO sort, used when no VisibilitySort is set and
+   * Ordering is not ORDERING_CENTROID: observe its ProgressEvent to follow
+   * the first frame's face adjacency build on a large mesh.
+   */
+  vtkPTMPVOSort* GetMPVOSort();
 
   vtkSetClampMacro(ABufferMemoryBudget, int, 1, 1 << 20);
   vtkGetMacro(ABufferMemoryBudget, int);

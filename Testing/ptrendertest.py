@@ -77,8 +77,12 @@ class Context:
         """ptrender with these arguments (and environment, default ours); prints its output."""
         cmd = [self.exe] + [str(a) for a in args]
         print("$ " + " ".join(cmd))
-        proc = subprocess.run(cmd, cwd=self.dir, capture_output=True, text=True, env=env,
-                              timeout=280)
+        # Bytes first: text mode would turn a progress bar's '\r' into '\n'.
+        proc = subprocess.run(cmd, cwd=self.dir, capture_output=True, env=env, timeout=280)
+        check(b"\r" not in proc.stderr,
+              "a progress bar ('\\r') on stderr, which is not a terminal")
+        proc.stdout = proc.stdout.decode()
+        proc.stderr = proc.stderr.decode()
         print("status %d" % proc.returncode)
         if proc.stdout:
             print("--- stdout\n" + proc.stdout.rstrip())

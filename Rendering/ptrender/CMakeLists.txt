@@ -3,6 +3,8 @@ add_executable(ptrender
   ptrender.cxx
   ptInput.cxx
   ptInput.h
+  ptProgressBar.cxx
+  ptProgressBar.h
   ptScene.cxx
   ptScene.h)
 target_link_libraries(ptrender PRIVATE PT::Rendering PT::Filters

@@ -3,6 +3,7 @@
 // /work/shared/scene-format.md (see ptScene.h), inputs are read as in ptInput.h.
 
 #include "ptInput.h"
+#include "ptProgressBar.h"
 #include "ptScene.h"
 
 #include "vtkCallbackCommand.h"
@@ -18,6 +19,7 @@
 #include "vtkOutputWindow.h"
 #include "vtkPNGWriter.h"
 #include "vtkPTBuiltInScene.h"
+#include "vtkPTMPVOSort.h"
 #include "vtkPTReferenceRenderer.h"
 #include "vtkPTTetrahedralize.h"
 #include "vtkPTVolumeMapper.h"
@@ -170,6 +172,12 @@ cells); 1 rendering failure (including any VTK error while rendering). Every
 failure prints exactly one line on stderr, "ptrender: error: ...". Warnings
 from VTK and notes (one line each, "ptrender: warning: ...", "ptrender:
 note: ...") are printed on stderr once a run has succeeded.
+
+On a terminal (stderr a tty), a stage that runs for more than a second
+(tetrahedralize, the first frame's MPVO face adjacency, a reference render)
+shows a one-line progress bar on stderr, cleared when it ends;
+PTRENDER_PROGRESS_DELAY=seconds changes that second. Never when stderr is
+redirected.
 )";
 
 // ---------------------------------------------------------------------------
@@ -769,7 +777,10 @@ int RunReference(const Options& opt, const ReferenceScene& scene, Diagnostics& d
     // The grid behind the volume, pixel by pixel, as the mapper sees it.
     reference->SetOpaqueLayer(GridImage(opt.Size[0], opt.Size[1], 32), nullptr);
   }
+  ptrender::ProgressBar bar("reference render");
+  bar.Observe(reference);
   const int ok = reference->Render();
+  bar.Finish();
   const double firstFrame = Seconds(start);
   diagnostics.Check(1, "rendering failed: ");
   if (!ok)
@@ -823,6 +834,7 @@ int RunReference(const Options& opt, const ReferenceScene& scene, Diagnostics& d
         scene.Renderer->ResetCameraClippingRange();
       }
       const int rendered = reference->Render();
+      bar.Finish();
       diagnostics.Check(1, "rendering failed (frame " + std::to_string(f + 1) + "): ");
       if (!rendered)
       {
@@ -924,7 +936,11 @@ int Run(const Options& opt)
   vtkNew<vtkPTTetrahedralize> tetrahedralize;
   diagnostics.Observe(tetrahedralize);
   tetrahedralize->SetInputData(data);
-  tetrahedralize->Update();
+  {
+    ptrender::ProgressBar bar("tetrahedralize");
+    bar.Observe(tetrahedralize);
+    tetrahedralize->Update();
+  }
   diagnostics.Check(1, "tetrahedralize: ");
   vtkUnstructuredGrid* tets = tetrahedralize->GetOutput();
   const double tetTime = Seconds(start);
@@ -1077,8 +1093,14 @@ int Run(const Options& opt)
     }
   }
   start = Clock::now();
-  window->Render();
-  window->WaitForCompletion();
+  {
+    // The first frame builds the MPVO sort's face adjacency (most of its
+    // time on a large mesh).
+    ptrender::ProgressBar bar("ordering (MPVO face adjacency)");
+    bar.Observe(mapper->GetMPVOSort());
+    window->Render();
+    window->WaitForCompletion();
+  }
   const double firstFrame = Seconds(start);
   diagnostics.Check(1, "rendering failed: ");
   report << "ptrender: first frame " << opt.Size[0] << "x" << opt.Size[1] << ", "

@@ -55,7 +55,8 @@ set(pt_cli_render_cases
   method_names
   background_grid
   cell_scalars
-  tiny_mesh)
+  tiny_mesh
+  progress_bar)
 # Readers on ../shared/data.
 set(pt_cli_data_cases
   data_legacy_tetra

@@ -11,6 +11,7 @@ it needs numpy, and vtkmodules to read PNGs.
 import argparse
 import json
 import os
+import subprocess
 import sys
 
 import numpy as np
@@ -490,6 +491,37 @@ def case_data_vtu_cell_array(c):
 
 def case_data_quadratic_cell_only(c):
     render_data(c, "kiefer_quadratic_tets.vtu", cell_note=True)
+
+
+def case_progress_bar(c):
+    """A progress bar on a terminal only (PTRENDER_PROGRESS_DELAY=0: from the start)."""
+    import pty
+    env = dict(os.environ, PTRENDER_PROGRESS_DELAY="0")
+    args = ["--method", "reference", "--size", 64, 48, "--output", c.path("bar.png")]
+    # stderr a pipe (Context.run also checks that it holds no '\r').
+    proc = c.run(*args, env=env)
+    check(proc.returncode == 0 and proc.stderr == "", "stderr not empty without a terminal")
+    # stderr a pseudo-terminal.
+    master, slave = pty.openpty()
+    cmd = [c.exe] + [str(a) for a in args]
+    child = subprocess.Popen(cmd, cwd=c.dir, env=env, stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    seen = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not chunk:
+            break
+        seen += chunk
+    os.close(master)
+    status = child.wait(timeout=280)
+    print("terminal stderr: %r" % seen[:300])
+    check(status == 0, "exit status %d on a terminal" % status)
+    check(b"\rptrender: reference render [" in seen, "no progress bar on a terminal")
+    check(seen.endswith(b"\r"), "the bar's line is not cleared at the end")
+    check(seen.strip(b" \r") .count(b"\n") == 0, "the bar added lines")
 
 
 def main():
