@@ -47,8 +47,9 @@
  * thread) stops the render at the next chunk: Render() returns 0 without an
  * error, GetLastRenderAborted() is true and GetImage() / GetImageData() are
  * empty (no partial image). Without a ProgressEvent observer the image is
- * traced in one loop (no chunks); AbortExecute set before Render() is reset
- * by it, as vtkAlgorithm's executive does.
+ * traced in one loop (no chunks, so AbortExecute is not looked at);
+ * AbortExecute set before Render() is reset by it, as vtkAlgorithm's
+ * executive does.
  */
 #ifndef vtkPTReferenceRenderer_h
 #define vtkPTReferenceRenderer_h

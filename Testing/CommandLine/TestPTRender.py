@@ -521,7 +521,7 @@ def case_progress_bar(c):
     check(status == 0, "exit status %d on a terminal" % status)
     check(b"\rptrender: reference render [" in seen, "no progress bar on a terminal")
     check(seen.endswith(b"\r"), "the bar's line is not cleared at the end")
-    check(seen.strip(b" \r") .count(b"\n") == 0, "the bar added lines")
+    check(seen.strip(b" \r").count(b"\n") == 0, "the bar added lines")
 
 
 def main():
