@@ -1046,10 +1046,6 @@ bool vtkPTVolumeMapper::DrawTriangles(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
-// Section 2.6 for the classic method: the triangles carry colour and opacity
-// per vertex, Gouraud shaded; the hardware depth test against the opaque
-// scene's depth (section 4) keeps what lies behind opaque surfaces out.
-//------------------------------------------------------------------------------
 // After a batch: progress, then, unless it was the last (fraction 1), the
 // render window's abort check (its AbortCheckEvent, at most 5 a second) and
 // the mapper's AbortExecute. Observers may render or change the context, so
@@ -1072,6 +1068,10 @@ bool vtkPTVolumeMapper::ContinueFrame(
   return !abort;
 }
 
+//------------------------------------------------------------------------------
+// Section 2.6 for the classic method: the triangles carry colour and opacity
+// per vertex, Gouraud shaded; the hardware depth test against the opaque
+// scene's depth (section 4) keeps what lies behind opaque surfaces out.
 bool vtkPTVolumeMapper::DrawClassic(vtkRenderer* ren)
 {
   Internals& impl = *this->Impl;
