@@ -9,12 +9,14 @@ set(classes
 # ptCheckerboard.h is vtkPTTetrahedralize's own.
 set(exported_headers
   ptFaceAdjacency.h
-  ptViewpoint.h
-  ptMPVOOrdering.h)
+  ptMPVOOrdering.h
+  ptTetrahedralMesh.h
+  ptViewpoint.h)
 set(sources
   ptFaceAdjacency.cxx
-  ptViewpoint.cxx
-  ptMPVOOrdering.cxx)
+  ptMPVOOrdering.cxx
+  ptTetrahedralMesh.cxx
+  ptViewpoint.cxx)
 
 vtk_module_add_module(PT::Filters
   CLASSES         ${classes}

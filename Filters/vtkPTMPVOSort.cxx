@@ -2,26 +2,22 @@
 
 #include "ptFaceAdjacency.h"
 #include "ptMPVOOrdering.h"
+#include "ptTetrahedralMesh.h"
 
 #include "ptViewpoint.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
-#include "vtkCellType.h"
-#include "vtkCellTypes.h"
 #include "vtkCommand.h"
 #include "vtkDataSet.h"
-#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
-#include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <sstream>
 #include <string>
@@ -121,97 +117,19 @@ bool vtkPTMPVOSort::BuildAdjacency()
   this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
 
   const vtkIdType numCells = impl.NumberOfCells;
-  const vtkIdType numPoints = impl.NumberOfPoints;
-  vtkUnstructuredGrid* ug = vtkUnstructuredGrid::SafeDownCast(input);
 
-  // Only tetrahedra.
-  for (vtkIdType c = 0; c < numCells; ++c)
+  // Copies: 4 point ids per cell (only tetrahedra, with valid ids), points as doubles.
+  const pt::TetrahedraCheck check = pt::CopyTetrahedra(input, impl.Tets);
+  if (!check)
   {
-    const int type = ug ? ug->GetCellTypesArray()->GetValue(c) : input->GetCellType(c);
-    if (type != VTK_TETRA)
-    {
-      std::ostringstream msg;
-      msg << "vtkPTMPVOSort orders tetrahedra only, but cell " << c << " of the input is a "
-          << vtkCellTypes::GetClassNameFromTypeId(type)
-          << ": tetrahedralize the input first (vtkPTTetrahedralize).";
-      impl.RefusedMessage = msg.str();
-      break;
-    }
+    impl.RefusedMessage = "vtkPTMPVOSort orders tetrahedra only, but " + check.Describe() +
+      (check.Problem == pt::TetrahedraCheck::Problems::NotTetrahedra
+          ? ": tetrahedralize the input first (vtkPTTetrahedralize)."
+          : ": the input's cells are corrupt.");
   }
-
-  // Copies: points as doubles, 4 point ids per cell.
-  if (impl.RefusedMessage.empty())
+  else
   {
-    impl.Points.resize(3 * static_cast<std::size_t>(numPoints));
-    impl.Tets.resize(4 * static_cast<std::size_t>(numCells));
-    vtkPointSet* ps = vtkPointSet::SafeDownCast(input);
-    if (ps && ps->GetPoints())
-    {
-      vtkPoints* points = ps->GetPoints();
-      vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          points->GetPoint(i, &impl.Points[3 * i]);
-        }
-      });
-    }
-    else
-    {
-      for (vtkIdType i = 0; i < numPoints; ++i)
-      {
-        input->GetPoint(i, &impl.Points[3 * i]);
-      }
-    }
-    std::atomic<vtkIdType> bad(-1);
-    if (ug)
-    {
-      vtkCellArray* cells = ug->GetCells();
-      vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
-        vtkNew<vtkIdList> scratch;
-        for (vtkIdType c = begin; c < end; ++c)
-        {
-          vtkIdType npts;
-          const vtkIdType* pts;
-          cells->GetCellAtId(c, npts, pts, scratch);
-          bool ok = npts == 4;
-          for (int v = 0; v < 4 && ok; ++v)
-          {
-            ok = pts[v] >= 0 && pts[v] < numPoints;
-            impl.Tets[4 * c + v] = ok ? pts[v] : 0;
-          }
-          if (!ok)
-          {
-            vtkIdType expected = -1;
-            bad.compare_exchange_strong(expected, c);
-          }
-        }
-      });
-    }
-    else
-    {
-      vtkNew<vtkIdList> ids;
-      for (vtkIdType c = 0; c < numCells && bad < 0; ++c)
-      {
-        input->GetCellPoints(c, ids);
-        bool ok = ids->GetNumberOfIds() == 4;
-        for (int v = 0; v < 4 && ok; ++v)
-        {
-          ok = ids->GetId(v) >= 0 && ids->GetId(v) < numPoints;
-          impl.Tets[4 * c + v] = ok ? ids->GetId(v) : 0;
-        }
-        if (!ok)
-        {
-          bad = c;
-        }
-      }
-    }
-    if (bad >= 0)
-    {
-      std::ostringstream msg;
-      msg << "vtkPTMPVOSort: tetrahedron " << bad.load()
-          << " of the input does not have 4 valid point ids.";
-      impl.RefusedMessage = msg.str();
-    }
+    pt::CopyPoints(input, impl.Points);
   }
 
   if (!impl.RefusedMessage.empty())

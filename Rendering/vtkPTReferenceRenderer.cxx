@@ -1,13 +1,11 @@
 #include "vtkPTReferenceRenderer.h"
 
 #include "ptReferenceRenderer.h"
+#include "ptTetrahedralMesh.h"
 #include "ptTransferFunction.h"
 
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
-#include "vtkCellType.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -270,67 +268,38 @@ bool vtkPTReferenceRenderer::UpdateMesh()
     }
     return false;
   }
-  if (this->ScalarComponent >= scalars->GetNumberOfComponents())
-  {
-    vtkErrorMacro("ScalarComponent " << this->ScalarComponent << " is out of range: array '"
-                                     << (scalars->GetName() ? scalars->GetName() : "") << "' has "
-                                     << scalars->GetNumberOfComponents() << " component(s).");
-    return false;
-  }
-
-  const vtkIdType numCells = input->GetNumberOfCells();
-  vtkIdType nonTetra = 0;
-  int firstType = VTK_TETRA;
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    const int type = input->GetCellType(c);
-    if (type != VTK_TETRA)
-    {
-      if (nonTetra == 0)
-      {
-        firstType = type;
-      }
-      ++nonTetra;
-    }
-  }
-  if (nonTetra > 0)
-  {
-    vtkErrorMacro(<< nonTetra << " of the " << numCells
-                  << " cells are not tetrahedra (the first has VTK cell type " << firstType
-                  << "). Split them with vtkPTTetrahedralize first (ParaView: the "
-                     "Tetrahedralize filter).");
-    return false;
-  }
-
+  // The tetrahedra and their scalars, checked (ptTetrahedralMesh.h).
   pt::ReferenceMesh& mesh = impl.Mesh;
+  const std::string scalarProblem = pt::CopyScalars(
+    scalars, this->ScalarComponent, /*magnitude=*/false, input->GetNumberOfPoints(), mesh.Scalars);
+  if (!scalarProblem.empty())
+  {
+    vtkErrorMacro("Scalars: " << scalarProblem << ".");
+    return false;
+  }
+  std::vector<vtkIdType> tetPoints;
+  const pt::TetrahedraCheck check = pt::CopyTetrahedra(input, tetPoints);
+  if (!check)
+  {
+    vtkErrorMacro(<< check.Describe()
+                  << (check.Problem == pt::TetrahedraCheck::Problems::NotTetrahedra
+                         ? ". Split them with vtkPTTetrahedralize first (ParaView: the "
+                           "Tetrahedralize filter)."
+                         : ": the input's cells are corrupt."));
+    return false;
+  }
+  std::vector<double> xyz;
+  pt::CopyPoints(input, xyz);
   const vtkIdType numPoints = input->GetNumberOfPoints();
   mesh.Points.resize(static_cast<std::size_t>(numPoints));
-  mesh.Scalars.resize(static_cast<std::size_t>(numPoints));
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
-    input->GetPoint(i, mesh.Points[i].data());
-    mesh.Scalars[i] = scalars->GetComponent(i, this->ScalarComponent);
+    std::copy(&xyz[3 * i], &xyz[3 * i] + 3, mesh.Points[i].begin());
   }
-  mesh.Tetrahedra.resize(static_cast<std::size_t>(numCells));
-  if (numCells > 0)
+  mesh.Tetrahedra.resize(tetPoints.size() / 4);
+  for (std::size_t c = 0; c < mesh.Tetrahedra.size(); ++c)
   {
-    auto iter = vtk::TakeSmartPointer(input->GetCells()->NewIterator());
-    vtkIdType c = 0;
-    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++c)
-    {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      iter->GetCurrentCell(npts, pts);
-      if (npts != 4)
-      {
-        vtkErrorMacro("Cell " << c << " is a tetrahedron with " << npts << " points.");
-        return false;
-      }
-      for (int k = 0; k < 4; ++k)
-      {
-        mesh.Tetrahedra[c][k] = pts[k];
-      }
-    }
+    std::copy(&tetPoints[4 * c], &tetPoints[4 * c] + 4, mesh.Tetrahedra[c].begin());
   }
   std::string error;
   if (!mesh.Validate(error))

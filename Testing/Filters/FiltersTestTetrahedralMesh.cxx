@@ -1,0 +1,151 @@
+// pt::CopyTetrahedra, CopyPoints, CopyScalars and AverageCellScalarsToPoints
+// (Filters/ptTetrahedralMesh.h), the one extraction every consumer of a
+// tetrahedral mesh calls: what it copies, and what it refuses with which
+// problem, on meshes a reader or ParaView can hand over (a cell that is not
+// a tetrahedron, a point id out of range, a scalar array too short, a
+// component that does not exist). Plain executable, no OpenGL.
+#include "ptTestSupport.h"
+#include "ptTetrahedralMesh.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <vector>
+
+using pttest::Check;
+using Problems = pt::TetrahedraCheck::Problems;
+
+namespace
+{
+/// Two tetrahedra sharing a face (5 points), and optionally a hexahedron
+/// over 8 more points.
+vtkNew<vtkUnstructuredGrid> TwoTetrahedra(bool withHexahedron)
+{
+  vtkNew<vtkUnstructuredGrid> ug;
+  vtkNew<vtkPoints> points;
+  const double p[5][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 1 } };
+  for (const auto& q : p)
+  {
+    points->InsertNextPoint(q);
+  }
+  const vtkIdType a[4] = { 0, 1, 2, 3 }, b[4] = { 1, 2, 3, 4 };
+  ug->InsertNextCell(VTK_TETRA, 4, a);
+  if (withHexahedron)
+  {
+    vtkIdType hex[8];
+    for (int k = 0; k < 8; ++k)
+    {
+      hex[k] = points->InsertNextPoint(2 + (k & 1), (k >> 1) & 1, k >> 2);
+    }
+    ug->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+  }
+  ug->InsertNextCell(VTK_TETRA, 4, b);
+  ug->SetPoints(points);
+  return ug;
+}
+}
+
+int main()
+{
+  // Tetrahedra only: ids copied in cell order, points as doubles.
+  {
+    vtkNew<vtkUnstructuredGrid> ug = TwoTetrahedra(false);
+    Check(pt::IsAllTetrahedra(ug), "two tetrahedra: all tetrahedra");
+    std::vector<vtkIdType> ids;
+    const pt::TetrahedraCheck check = pt::CopyTetrahedra(ug, ids);
+    Check(static_cast<bool>(check) && check.Describe().empty(), "two tetrahedra: accepted");
+    Check(ids == std::vector<vtkIdType>({ 0, 1, 2, 3, 1, 2, 3, 4 }), "two tetrahedra: the ids");
+    std::vector<double> xyz;
+    pt::CopyPoints(ug, xyz);
+    Check(xyz.size() == 15 && xyz[12] == 1 && xyz[13] == 1 && xyz[14] == 1, "the points");
+  }
+
+  // A hexahedron among them: refused, naming the first and the count.
+  {
+    vtkNew<vtkUnstructuredGrid> ug = TwoTetrahedra(true);
+    Check(!pt::IsAllTetrahedra(ug), "with a hexahedron: not all tetrahedra");
+    std::vector<vtkIdType> ids(3, 7);
+    const pt::TetrahedraCheck check = pt::CopyTetrahedra(ug, ids);
+    Check(check.Problem == Problems::NotTetrahedra && check.Cell == 1 &&
+        check.CellType == VTK_HEXAHEDRON && check.NumberOfBadCells == 1 && ids.empty(),
+      "with a hexahedron: refused at cell 1");
+    Check(check.Describe() ==
+        "1 of the 3 cells are not tetrahedra (the first, cell 1, is a vtkHexahedron)",
+      "with a hexahedron: described as '" + check.Describe() + "'");
+  }
+
+  // A point id out of range (as the XML reader and ParaView load such
+  // files): refused, never read.
+  for (vtkIdType bad : { vtkIdType(5), vtkIdType(-1), vtkIdType(1) << 40 })
+  {
+    vtkNew<vtkUnstructuredGrid> ug = TwoTetrahedra(false);
+    const vtkIdType c[4] = { 0, 1, bad, 3 };
+    ug->ReplaceCell(1, 4, c);
+    std::vector<vtkIdType> ids;
+    const pt::TetrahedraCheck check = pt::CopyTetrahedra(ug, ids);
+    Check(check.Problem == Problems::BadPointIds && check.Cell == 1 && ids.empty(),
+      "point id " + std::to_string(bad) + ": refused at cell 1");
+    Check(check.Describe() == "tetrahedron 1 does not have 4 point ids in [0, 5)",
+      "point id out of range: described as '" + check.Describe() + "'");
+  }
+
+  // Not an unstructured grid: image data is voxels, refused the same way.
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(3, 3, 3);
+    std::vector<vtkIdType> ids;
+    const pt::TetrahedraCheck check = pt::CopyTetrahedra(image, ids);
+    Check(!pt::IsAllTetrahedra(image) && check.Problem == Problems::NotTetrahedra &&
+        check.NumberOfBadCells == 8 && check.Cell == 0 && check.CellType == VTK_VOXEL,
+      "image data: 8 voxels refused");
+  }
+
+  // Scalars: a component, the magnitude, and what is refused.
+  {
+    vtkNew<vtkDoubleArray> v;
+    v->SetName("v");
+    v->SetNumberOfComponents(2);
+    for (int i = 0; i < 5; ++i)
+    {
+      v->InsertNextTuple2(3.0 * i, 4.0 * i);
+    }
+    std::vector<double> s;
+    Check(pt::CopyScalars(v, 1, false, 5, s).empty() && s.size() == 5 && s[2] == 8.0,
+      "component 1");
+    Check(pt::CopyScalars(v, 0, true, 5, s).empty() && std::abs(s[2] - 10.0) < 1e-12,
+      "magnitude");
+    Check(pt::CopyScalars(v, 2, false, 5, s) ==
+        "component 2 is out of range: array 'v' has 2 component(s)",
+      "component out of range");
+    Check(pt::CopyScalars(v, 0, false, 6, s) == "array 'v' has 5 values for 6 points",
+      "an array shorter than the points");
+  }
+
+  // Cell scalars to points: on a copy; the input keeps its arrays.
+  {
+    vtkNew<vtkUnstructuredGrid> ug = TwoTetrahedra(false);
+    vtkNew<vtkDoubleArray> c;
+    c->SetName("c");
+    c->InsertNextValue(0.0);
+    c->InsertNextValue(2.0);
+    ug->GetCellData()->AddArray(c);
+    const vtkMTimeType before = ug->GetMTime();
+    vtkSmartPointer<vtkDataSet> averaged = pt::AverageCellScalarsToPoints(ug, c);
+    vtkDataArray* a = averaged ? averaged->GetPointData()->GetArray("c") : nullptr;
+    Check(a && a->GetNumberOfTuples() == 5, "cell scalars averaged to the 5 points");
+    // Point 0 is in the first cell only, point 4 in the second, 1-3 in both.
+    Check(a && a->GetTuple1(0) == 0.0 && a->GetTuple1(4) == 2.0 && a->GetTuple1(2) == 1.0,
+      "the averages");
+    Check(ug->GetMTime() == before && ug->GetPointData()->GetNumberOfArrays() == 0 &&
+        ug->GetCellData()->GetArray("c") == c,
+      "the input is not modified");
+  }
+  return pttest::ExitCode();
+}
