@@ -1,5 +1,6 @@
 #include "ptReferenceRenderer.h"
 
+#include "vtkMath.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -16,21 +17,10 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 constexpr int TileSize = 16;
 
-inline double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-inline void Cross(const double a[3], const double b[3], double c[3])
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
+/// Makes v unit length; false (v unchanged) when its length is zero or not finite.
 inline bool Normalize(double v[3])
 {
-  const double n = std::sqrt(Dot(v, v));
+  const double n = vtkMath::Norm(v);
   if (!(n > 0.0) || !std::isfinite(n))
   {
     return false;
@@ -323,9 +313,9 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
     const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
     const double ac[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     double n[3];
-    Cross(ab, ac, n);
+    vtkMath::Cross(ab, ac, n);
     const double ak[3] = { p[k][0] - a[0], p[k][1] - a[1], p[k][2] - a[2] };
-    const double g = Dot(n, ak);
+    const double g = vtkMath::Dot(n, ak);
     if (!(g != 0.0) || !std::isfinite(g))
     {
       return false; // degenerate: no volume
@@ -446,13 +436,13 @@ bool ReferenceView::Set(const ReferenceCamera& camera, int width, int height, st
     error = "the camera's position and focal point coincide";
     return false;
   }
-  Cross(this->Dop, camera.ViewUp, this->Right);
+  vtkMath::Cross(this->Dop, camera.ViewUp, this->Right);
   if (!Normalize(this->Right))
   {
     error = "the camera's view up is parallel to its direction of projection";
     return false;
   }
-  Cross(this->Right, this->Dop, this->Up);
+  vtkMath::Cross(this->Right, this->Dop, this->Up);
   Normalize(this->Up);
   const double aspect = static_cast<double>(width) / height;
   this->Parallel = camera.ParallelProjection;
@@ -507,7 +497,7 @@ void ReferenceView::NDCRay(double x, double y, ReferenceRay& ray) const
     ray.Origin[i] = this->Eye[i];
     ray.Direction[i] = this->Dop[i] + sx * this->Right[i] + sy * this->Up[i];
   }
-  const double depthRate = Dot(ray.Direction, this->Dop);
+  const double depthRate = vtkMath::Dot(ray.Direction, this->Dop);
   ray.TMin = this->Near / depthRate;
   ray.TMax = this->Far / depthRate;
 }
@@ -522,9 +512,9 @@ void ReferenceView::PixelRay(int column, int row, ReferenceRay& ray) const
 void ReferenceView::ToView(const double world[3], double view[3]) const
 {
   const double r[3] = { world[0] - this->Eye[0], world[1] - this->Eye[1], world[2] - this->Eye[2] };
-  view[0] = Dot(r, this->Right);
-  view[1] = Dot(r, this->Up);
-  view[2] = Dot(r, this->Dop);
+  view[0] = vtkMath::Dot(r, this->Right);
+  view[1] = vtkMath::Dot(r, this->Up);
+  view[2] = vtkMath::Dot(r, this->Dop);
 }
 
 //------------------------------------------------------------------------------
@@ -687,7 +677,7 @@ void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
       }
     }
   }
-  Composite(this->Integrator, segs, std::sqrt(Dot(ray.Direction, ray.Direction)), this->Background,
+  Composite(this->Integrator, segs, std::sqrt(vtkMath::Dot(ray.Direction, ray.Direction)), this->Background,
     rgba);
 }
 
@@ -924,7 +914,7 @@ bool ReferenceRenderer::Render(std::string& error)
             {
               // An opaque surface at this depth along the view direction
               // ends the ray (t measures depth / (d . dop)).
-              const double limit = this->DepthLimits[pixel] / Dot(ray.Direction, dop);
+              const double limit = this->DepthLimits[pixel] / vtkMath::Dot(ray.Direction, dop);
               ray.TMax = std::min(ray.TMax, limit);
             }
             segs.clear();
@@ -960,7 +950,7 @@ bool ReferenceRenderer::Render(std::string& error)
             const double* background =
               pixelBackground ? this->PixelBackground.data() + 3 * pixel : this->Background;
             localPieces += Composite(this->Integrator, segs,
-              std::sqrt(Dot(ray.Direction, ray.Direction)), background, px);
+              std::sqrt(vtkMath::Dot(ray.Direction, ray.Direction)), background, px);
           }
         }
       }

@@ -1,30 +1,12 @@
 #include "ptTetraClassification.h"
 
+#include "vtkMath.h"
+
 #include <cmath>
 
 namespace pt
 {
 const int TetraFaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
-
-namespace
-{
-inline void Sub(const double a[3], const double b[3], double r[3])
-{
-  r[0] = a[0] - b[0];
-  r[1] = a[1] - b[1];
-  r[2] = a[2] - b[2];
-}
-inline double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline void Cross(const double a[3], const double b[3], double r[3])
-{
-  r[0] = a[1] * b[2] - a[2] * b[1];
-  r[1] = a[2] * b[0] - a[0] * b[2];
-  r[2] = a[0] * b[1] - a[1] * b[0];
-}
-} // namespace
 
 const char* TetraClassName(TetraClass c)
 {
@@ -53,15 +35,15 @@ TetraClassification ClassifyTetrahedron(
   {
     const double* q = p[TetraFaceVertices[f][0]];
     double e1[3], e2[3], n[3];
-    Sub(p[TetraFaceVertices[f][1]], q, e1);
-    Sub(p[TetraFaceVertices[f][2]], q, e2);
-    Cross(e1, e2, n);
+    vtkMath::Subtract(p[TetraFaceVertices[f][1]], q, e1);
+    vtkMath::Subtract(p[TetraFaceVertices[f][2]], q, e2);
+    vtkMath::Cross(e1, e2, n);
 
     // F(x) = n . (x - q); for the eye in homogeneous form, n . e - w (n . q).
     double toEye[3];
     if (eye[3] != 0.0)
     {
-      Sub(eye, q, toEye);
+      vtkMath::Subtract(eye, q, toEye);
     }
     else
     {
@@ -69,13 +51,13 @@ TetraClassification ClassifyTetrahedron(
       toEye[1] = eye[1];
       toEye[2] = eye[2];
     }
-    const double fEye = Dot(n, toEye);
+    const double fEye = vtkMath::Dot(n, toEye);
     double toOpposite[3];
-    Sub(p[f], q, toOpposite);
-    const double fOpposite = Dot(n, toOpposite);
+    vtkMath::Subtract(p[f], q, toOpposite);
+    const double fOpposite = vtkMath::Dot(n, toOpposite);
 
-    const double nLen = std::sqrt(Dot(n, n));
-    const double eyeLen = std::sqrt(Dot(toEye, toEye));
+    const double nLen = std::sqrt(vtkMath::Dot(n, n));
+    const double eyeLen = std::sqrt(vtkMath::Dot(toEye, toEye));
     if (fOpposite == 0.0 || nLen == 0.0)
     {
       // Flat tetrahedron: no volume to project.

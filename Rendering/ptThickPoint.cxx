@@ -2,6 +2,8 @@
 
 #include "ptViewTransform.h"
 
+#include "vtkMath.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,23 +11,18 @@ namespace pt
 {
 namespace
 {
-inline double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 // Parameter t in [0, 1] of the world point w on segment a-b (w lies on it up
 // to rounding), so that scalars interpolate exactly in world space.
 double WorldEdgeParameter(const double a[3], const double b[3], const double w[3])
 {
   const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
   const double aw[3] = { w[0] - a[0], w[1] - a[1], w[2] - a[2] };
-  const double len2 = Dot(ab, ab);
+  const double len2 = vtkMath::Dot(ab, ab);
   if (len2 == 0.0)
   {
     return 0.0;
   }
-  return std::min(1.0, std::max(0.0, Dot(aw, ab) / len2));
+  return std::min(1.0, std::max(0.0, vtkMath::Dot(aw, ab) / len2));
 }
 
 // Barycentric coordinates of world point w on triangle a, b, c (w on its plane).
@@ -35,8 +32,8 @@ void WorldBarycentric(
   const double v0[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
   const double v1[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
   const double v2[3] = { w[0] - a[0], w[1] - a[1], w[2] - a[2] };
-  const double d00 = Dot(v0, v0), d01 = Dot(v0, v1), d11 = Dot(v1, v1);
-  const double d20 = Dot(v2, v0), d21 = Dot(v2, v1);
+  const double d00 = vtkMath::Dot(v0, v0), d01 = vtkMath::Dot(v0, v1), d11 = vtkMath::Dot(v1, v1);
+  const double d20 = vtkMath::Dot(v2, v0), d21 = vtkMath::Dot(v2, v1);
   const double den = d00 * d11 - d01 * d01;
   if (den == 0.0)
   {
@@ -83,7 +80,7 @@ void SetFrontBack(ProjectedTetrahedron& out, const double ndcXY[3], const double
   out.ThickNDC[1] = ndcXY[1];
   out.ThickNDC[2] = std::min(zA, zB);
   const double d[3] = { f[0] - b[0], f[1] - b[1], f[2] - b[2] };
-  out.Thickness = std::sqrt(Dot(d, d));
+  out.Thickness = std::sqrt(vtkMath::Dot(d, d));
 }
 
 void SetTriangle(ProjectedTetrahedron& out, int t, int a, int b, int c)
