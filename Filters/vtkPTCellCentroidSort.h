@@ -2,7 +2,7 @@
  * @class   vtkPTCellCentroidSort
  * @brief   Back-to-front (or front-to-back) cell order by centroid distance.
  *
- * The fast, approximate ordering of the walking skeleton. Each cell is
+ * The fast, approximate ordering (ORDERING_CENTROID). Each cell is
  * represented by the centroid of its points, computed once per input (and
  * kept while the input's MTime is unchanged). Each traversal:
  * - perspective projection: centroids sorted by their true Euclidean
@@ -15,8 +15,8 @@
  * itself run multithreaded through vtkSMPTools. An unchanged camera, model
  * transform and input reuse the previous order.
  *
- * This is a vtkVisibilitySort, so the mapper accepts it, VTK's own sorts or
- * the exact orderings that come later through one interface. The order is
+ * This is a vtkVisibilitySort, so the mapper takes it, VTK's own sorts and
+ * vtkPTMPVOSort through one interface. The order is
  * exact only for meshes where centroid distance happens to agree with
  * visibility; it is a heuristic.
  */

@@ -1,6 +1,7 @@
 /**
  * @file ptReferenceRenderer.h
- * @brief The exact image of ../shared/scene-format.md, by ray casting on the CPU.
+ * @brief The exact image (README.md, "Scene files and the exact image"), by
+ *        ray casting on the CPU.
  *
  * The ground truth every method of the project is measured against. Plain
  * C++ (no OpenGL), multithreaded with vtkSMPTools.

@@ -2,7 +2,7 @@
  * @file ptTransferFunction.h
  * @brief Piecewise-linear colour and extinction of a scalar, thread safe.
  *
- * The semantics of ../shared/scene-format.md: colour c(s) and opacity a(s)
+ * The semantics of README.md, "Scene files": colour c(s) and opacity a(s)
  * piecewise linear between control points sorted by s, clamped outside
  * them. With scalar opacity unit distance d the extinction coefficient is
  *  - OpacityModel::Vtk:       tau(s) = -ln(1 - a(s)) / d   (a clamped below 1),

@@ -3,7 +3,7 @@
  * @brief   The exact image of a tetrahedral mesh, by CPU ray casting (no OpenGL).
  *
  * A thin vtkObject around pt::ReferenceRenderer (ptReferenceRenderer.h),
- * usable from Python: the ground truth of ../shared/scene-format.md that
+ * usable from Python: the ground truth (README.md, "the exact image") that
  * every method of the project is compared against.
  *
  * Input: a vtkUnstructuredGrid of tetrahedra (other cells: run

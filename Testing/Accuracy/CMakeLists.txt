@@ -1,7 +1,7 @@
 # Accuracy where projected tetrahedra fail: every scene rendered by the
 # mapper's exact and classic methods and by VTK's vtkProjectedTetrahedraMapper,
 # against the exact CPU reference (vtkPTReferenceRenderer), with RMSE, PSNR and
-# the largest error on the 8-bit images (scene-format.md). The exact method is
+# the largest error on the 8-bit images (README.md, "the exact image"). The exact method is
 # asserted (PSNR >= 50 dB, largest error < 2/255); the others are printed.
 # Images for inspection in Testing/Temporary/Accuracy/<scene>/. Scenes on
 # ../shared/data (or $PT_DATA_DIR) skip (status 125) when the file is absent.

@@ -1,4 +1,4 @@
-// The transfer function semantics of scene-format.md: piecewise linear,
+// The transfer function semantics of README.md, "Scene files": piecewise linear,
 // clamped, and the two opacity models of the unit distance.
 #include "ptTestUtilities.h"
 #include "ptTransferFunction.h"
