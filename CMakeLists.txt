@@ -71,11 +71,16 @@ vtk_module_wrap_python(
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   INSTALL_EXPORT      ProjectedTetrahedraPython
   BUILD_STATIC        OFF)
-set(pt_python_init "${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}/projectedtetra/__init__.py")
-file(GENERATE
-  OUTPUT  "${pt_python_init}"
-  CONTENT "\"\"\"Projected Tetrahedra (Shirley & Tuchman 1990) for VTK.\"\"\"\nfrom .vtkPTFilters import *\nfrom .vtkPTRendering import *\n")
-install(FILES "${pt_python_init}" DESTINATION "${PT_PYTHON_SITE}/projectedtetra")
+# The package's own Python: __init__.py (it imports the wrapped classes) and
+# the pure-Python modules, copied beside the wrapped ones (configure_file: an
+# edit is copied again at the next build) and installed with them.
+set(pt_python_sources __init__.py scene.py compare.py images.py)
+foreach (pt_python_source IN LISTS pt_python_sources)
+  configure_file("Rendering/Python/projectedtetra/${pt_python_source}"
+    "${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}/projectedtetra/${pt_python_source}" COPYONLY)
+  install(FILES "${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}/projectedtetra/${pt_python_source}"
+    DESTINATION "${PT_PYTHON_SITE}/projectedtetra")
+endforeach ()
 
 # --- CMake package: find_package(projectedtetra) -----------------------------
 # Gives the imported targets PT::Filters and PT::Rendering (CMake/README.md).

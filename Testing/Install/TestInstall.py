@@ -6,13 +6,14 @@ usage: TestInstall.py --build-dir BUILD --work-dir DIR [--plugin] [--ptrender]
 1. cmake --install BUILD --prefix DIR/prefix;
 2. the tree holds the CMake package (projectedtetra-config.cmake and its
    version file), the classes' and the pt:: algorithm headers, the
-   libraries, the Python package with its __init__.py, and, when built,
+   libraries, the Python package with its __init__.py and its modules, and, when built,
    bin/ptrender and the ParaView plugin with its plugins XML; and no
    include/Python.h (it would shadow CPython's);
 3. Downstream/ (a CMake project: find_package(projectedtetra), PT::Rendering)
    is configured and built against the prefix alone and renders one frame;
 4. /usr/bin/python3 with PYTHONPATH = the installed site-packages only (no
-   build tree on any path) imports projectedtetra and renders one frame;
+   build tree on any path) imports projectedtetra and renders one frame, and
+   its modules scene, compare and images work on it;
 5. pvpython loads the installed plugin from PV_PLUGIN_PATH, no LoadPlugin;
 6. the installed ptrender renders the built-in scene.
 Run under a display (ctest runs under Xvfb). Exit status 0 pass, 1 fail.
@@ -72,6 +73,16 @@ window.AddRenderer(renderer)
 window.Render()
 assert mapper.GetNumberOfTetrahedra() == 71680, mapper.GetNumberOfTetrahedra()
 assert mapper.GetNumberOfTrianglesDrawn() > 0
+# The pure-Python modules beside the wrapped ones.
+from projectedtetra import compare, images, scene
+rgb = images.grab_rgb(window)
+assert rgb.shape == (64, 64, 3), rgb.shape
+assert compare.Difference(rgb, rgb).psnr == float("inf")
+camera = renderer.GetActiveCamera()
+assert scene.camera_to_dict(scene.camera_from_dict(scene.camera_to_dict(camera))) == \
+    scene.camera_to_dict(camera)
+tf = scene.tf_from_property(prop, [0, 0, 0])
+assert scene.tf_from_property(scene.property_from_tf(tf), [0, 0, 0]) == tf
 print("installed package", pt.__file__, "drew", mapper.GetNumberOfTrianglesDrawn(), "triangles")
 """
 
@@ -102,6 +113,9 @@ def main():
         "lib/libvtkPTFilters.so",
         "lib/libvtkPTRendering.so",
         "lib/python3/site-packages/projectedtetra/__init__.py",
+        "lib/python3/site-packages/projectedtetra/scene.py",
+        "lib/python3/site-packages/projectedtetra/compare.py",
+        "lib/python3/site-packages/projectedtetra/images.py",
         "lib/python3/site-packages/projectedtetra/vtkPTRendering.so",
         "lib/python3/site-packages/projectedtetra/vtkPTFilters.so",
     ]
