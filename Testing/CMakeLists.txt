@@ -10,6 +10,11 @@ if (DEFINED ENV{PT_DATA_DIR})
 else ()
   get_filename_component(PT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 endif ()
+# The environment of the Python tests: the build tree's package
+# `projectedtetra` (its wrapped classes and its modules scene, compare, images).
+set(PT_PYTHON_TEST_ENV
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
+  "LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 
 # pt_add_cxx_test(NAME <name> SOURCES <files> [LIBS <targets>] [ARGS <args>] [LABELS ..]
 #                 [EXECUTABLE_ONLY])

@@ -113,18 +113,11 @@ def load_npy(path, size):
 
 
 def load_png(path):
-    """The PNG's pixels as uint8, row 0 at the top."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
+    """The PNG's pixels as uint8, row 0 at the top; checks it was written."""
+    from projectedtetra.images import read_png
 
     check(os.path.isfile(path), "%s was not written" % path)
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
-    return pixels.reshape(h, w, -1)[::-1]
+    return read_png(path)
 
 
 def run_case(case, output_dir, name, make_context):

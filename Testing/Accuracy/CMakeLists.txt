@@ -5,9 +5,6 @@
 # asserted (PSNR >= 50 dB, largest error < 2/255); the others are printed.
 # Images for inspection in Testing/Temporary/Accuracy/<scene>/. Scenes on
 # ../shared/data (or $PT_DATA_DIR) skip (status 125) when the file is absent.
-set(pt_accuracy_env
-  "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
-  "LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 foreach (scene IN ITEMS
     builtin           # the built-in scene (vtkPTBuiltInScene)
     builtin_dense     # the same, unit distance / 10: ten times the extinction
@@ -26,7 +23,7 @@ foreach (scene IN ITEMS
       --data-dir "${PT_DATA_DIR}"
       ${scene})
   set_tests_properties(Accuracy_${scene} PROPERTIES
-    ENVIRONMENT "${pt_accuracy_env}"
+    ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
     SKIP_RETURN_CODE 125
     LABELS "accuracy"
     TIMEOUT 600)
@@ -46,6 +43,7 @@ foreach (case IN ITEMS builtin raw_float scene_files frames background_grid cell
       --output-dir "${PT_TEST_OUTPUT_DIR}/Accuracy/ptrender"
       ${case})
   set_tests_properties(Accuracy_ptrender_reference_${case} PROPERTIES
+    ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
     LABELS "accuracy;cli"
     TIMEOUT 300)
 endforeach ()

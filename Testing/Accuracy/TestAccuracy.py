@@ -90,23 +90,18 @@ def import_vtk():
 
     import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (OpenGL factory overrides)
     import vtkmodules.vtkRenderingVolumeOpenGL2 as volume_gl
-    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-    from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints
-    from vtkmodules.vtkCommonDataModel import (vtkImageData, vtkRectilinearGrid,
-                                               vtkUnstructuredGrid)
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid
     from vtkmodules.vtkFiltersSources import vtkSphereSource
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
-    from vtkmodules.vtkRenderingCore import (vtkActor, vtkCamera, vtkColorTransferFunction,
-                                             vtkPolyDataMapper, vtkRenderWindow, vtkRenderer,
-                                             vtkVolume, vtkVolumeProperty,
-                                             vtkWindowToImageFilter)
-    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkRenderingCore import (vtkActor, vtkCamera, vtkPolyDataMapper,
+                                             vtkRenderWindow, vtkRenderer, vtkVolume,
+                                             vtkVolumeProperty)
 
     try:
         import projectedtetra
+        import projectedtetra.compare  # noqa: F401 (pt.compare: metrics, 8-bit, compositing)
+        import projectedtetra.images  # noqa: F401 (pt.images: windows, PNGs, the reference)
+        import projectedtetra.scene  # noqa: F401 (pt.scene: transfer functions, meshes)
     except ImportError as e:
         fail("cannot import projectedtetra (%s); PYTHONPATH=%s"
              % (e, os.environ.get("PYTHONPATH", "")))
@@ -173,20 +168,9 @@ class Scene:
 
 
 def make_property(colors, opacities, unit_distance):
-    color = vtk.vtkColorTransferFunction()
-    color.SetColorSpaceToRGB()
-    for s, r, g, b in colors:
-        color.AddRGBPoint(s, r, g, b)
-    opacity = vtk.vtkPiecewiseFunction()
-    for s, a in opacities:
-        opacity.AddPoint(s, a)
-    prop = vtk.vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetScalarOpacityUnitDistance(unit_distance)
-    prop.SetInterpolationTypeToLinear()
-    prop.ShadeOff()
-    return prop
+    """The volume property of tf.json's color, opacity and unit_distance (clamped, RGB)."""
+    return pt.scene.property_from_tf(
+        {"color": colors, "opacity": opacities, "unit_distance": unit_distance})
 
 
 def builtin_scene(name, size=(256, 256)):
@@ -281,11 +265,7 @@ def boundary_layer_mesh():
     array = vtk.numpy_to_vtk(s, deep=1)
     array.SetName("s")
     grid.GetPointData().SetScalars(array)
-    tetrahedralize = pt.vtkPTTetrahedralize()
-    tetrahedralize.SetInputData(grid)
-    tetrahedralize.Update()
-    mesh = vtk.vtkUnstructuredGrid()
-    mesh.ShallowCopy(tetrahedralize.GetOutput())
+    mesh = pt.scene.tetrahedra(grid)
     mesh.GetPointData().SetActiveScalars("s")
     return mesh
 
@@ -335,20 +315,10 @@ def read_mesh(args, filename, array):
     if not os.path.isfile(path):
         print("SKIP: %s is absent (set PT_DATA_DIR or provide ../shared/data)" % path)
         sys.exit(SKIP)
-    if filename.endswith(".vtk"):
-        reader = vtk.vtkUnstructuredGridReader()
-    else:
-        reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
+    data = pt.scene.read_dataset(path)
     check(data is not None and data.GetNumberOfCells() > 0, "%s: no cells read" % path)
     check(data.GetPointData().GetArray(array) is not None, "%s: no point array %r" % (path, array))
-    tetrahedralize = pt.vtkPTTetrahedralize()
-    tetrahedralize.SetInputData(data)
-    tetrahedralize.Update()
-    mesh = vtk.vtkUnstructuredGrid()
-    mesh.ShallowCopy(tetrahedralize.GetOutput())
+    mesh = pt.scene.tetrahedra(data)
     mesh.GetPointData().SetActiveScalars(array)
     return mesh
 
@@ -422,25 +392,6 @@ SCENES = {
 
 # --- rendering ----------------------------------------------------------------
 
-def grab(window, size, zbuffer=False):
-    """The window's back buffer: RGB uint8 (H, W, 3) or depth float (H, W), row 0 at the top."""
-    w, h = size
-    f = vtk.vtkWindowToImageFilter()
-    f.SetInput(window)
-    f.ReadFrontBufferOff()
-    f.ShouldRerenderOff()
-    if zbuffer:
-        f.SetInputBufferTypeToZBuffer()
-    else:
-        f.SetInputBufferTypeToRGB()
-    f.Update()
-    image = f.GetOutput()
-    pixels = vtk.vtk_to_numpy(image.GetPointData().GetScalars())
-    if zbuffer:
-        return image, pixels.reshape(h, w)[::-1].copy()
-    return image, pixels.reshape(h, w, 3)[::-1].copy()
-
-
 def make_window(scene):
     renderer = vtk.vtkRenderer()
     renderer.SetBackground(scene.background)
@@ -488,14 +439,13 @@ def render_volume(scene, mapper, label):
             seconds = time.perf_counter() - start
         check(not mapper.GetLastFrameFellBack(), "%s: the A-buffer still overflows" % label)
     check(scene.camera.GetClippingRange() == clipping, "%s: the clipping range changed" % label)
-    _, rgb = grab(window, scene.size)
+    rgb = pt.images.grab_rgb(window)
     volume = None
     if ours:
         image = mapper.GetLastVolumeImage()
         w, h = scene.size
         check(image.GetDimensions()[:2] == (w, h), "%s: no float image of the volume" % label)
-        volume = vtk.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[::-1]
-        volume = volume.astype(np.float64)
+        volume = pt.images.to_numpy(image).astype(np.float64)
     window.Finalize()
     return rgb, seconds, volume
 
@@ -528,8 +478,9 @@ def opaque_layer(scene):
         renderer.AddActor(actor)
     window.Render()
     window.WaitForCompletion()
-    color, color_pixels = grab(window, scene.size)
-    depth, depth_pixels = grab(window, scene.size, zbuffer=True)
+    color = pt.images.window_image(window)
+    depth = pt.images.window_image(window, depth=True)
+    color_pixels, depth_pixels = pt.images.to_numpy(color), pt.images.to_numpy(depth)
     window.Finalize()
     return color, depth, color_pixels, depth_pixels
 
@@ -548,43 +499,16 @@ def render_reference(scene, linear_tau, layer=None):
     if layer is not None:
         ref.SetOpaqueLayerImages(layer[0], layer[1])
     check(ref.Render() == 1, "the reference renderer failed")
-    w, h = scene.size
-    rgba = vtk.vtk_to_numpy(ref.GetImage()).reshape(h, w, 4).astype(np.float64)
+    rgba = pt.images.reference_rgba(ref).astype(np.float64)
     return rgba, ref.GetLastRenderTime(), ref
 
 
-def to_8bit(rgb):
-    """Float RGB in [0, 1] as the window stores it: rounded to 8 bits."""
-    return np.round(np.clip(rgb, 0.0, 1.0) * 255.0).astype(np.uint8)
-
-
-def metrics(image, reference, scale=255.0):
-    """RMSE, PSNR (peak 1), largest error, count of pixels off by >= 2/255, on RGB in [0, scale]:
-    8-bit, or float with scale 1."""
-    d = np.abs(image.astype(np.float64) - reference.astype(np.float64)) / scale
-    rmse = float(np.sqrt(np.mean(d ** 2)))
-    psnr = float("inf") if rmse == 0 else 20.0 * math.log10(1.0 / rmse)
-    per_pixel = d.max(axis=2)
-    return {"rmse": rmse, "psnr": psnr, "max": float(d.max()),
-            "bad_pixels": int(np.count_nonzero(per_pixel >= 1.5 / 255.0)),
-            "worst": [int(v) for v in np.unravel_index(np.argmax(per_pixel), per_pixel.shape)]}
-
-
-def write_png(path, rgb):
-    h, w, _ = rgb.shape
-    image = vtk.vtkImageData()
-    image.SetDimensions(w, h, 1)
-    array = vtk.numpy_to_vtk(np.ascontiguousarray(rgb[::-1]).reshape(-1, 3), deep=1)
-    image.GetPointData().SetScalars(array)
-    writer = vtk.vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(image)
-    writer.Write()
-
-
-def error_image(image, reference):
-    d = np.abs(image.astype(np.int32) - reference.astype(np.int32)) * 10
-    return np.clip(d, 0, 255).astype(np.uint8)
+def metrics(image, reference):
+    """RMSE, PSNR (peak 1), largest error, count of pixels off by >= 2/255 (1.5/255: 8-bit
+    errors are whole steps), the worst pixel; on RGB, both 8-bit or both float in [0, 1]."""
+    d = pt.compare.Difference(image, reference)
+    return {"rmse": d.rmse, "psnr": d.psnr, "max": d.max,
+            "bad_pixels": d.pixels_at_least(1.5 / 255.0), "worst": list(d.worst_pixel())}
 
 
 def describe(name, m, seconds):
@@ -626,7 +550,7 @@ def main():
         print("  " + note)
 
     def save(tag, rgb):
-        write_png(os.path.join(out_dir, "%s_%s.png" % (scene.name, tag)), rgb)
+        pt.images.write_png(os.path.join(out_dir, "%s_%s.png" % (scene.name, tag)), rgb)
 
     # The references.
     layer = None
@@ -639,21 +563,21 @@ def main():
         check(covered > 0.01, "the opaque actors cover no pixel")
         save("opaque_layer", color_pixels)
     ref_rgba, ref_seconds, ref = render_reference(scene, linear_tau=False, layer=layer)
-    ref8 = to_8bit(ref_rgba[..., :3])
+    ref8 = pt.compare.to_8bit(ref_rgba[..., :3])
     print("  reference (vtk model):        %.3f s, %d threads, %d segments, %d pieces"
           % (ref_seconds, ref.GetNumberOfThreadsUsed(), ref.GetNumberOfSegments(),
              ref.GetNumberOfPieces()))
     lt_rgba, lt_seconds, _ = render_reference(scene, linear_tau=True, layer=layer)
-    lt8 = to_8bit(lt_rgba[..., :3])
+    lt8 = pt.compare.to_8bit(lt_rgba[..., :3])
     print("  reference (linear-tau model): %.3f s" % lt_seconds)
     save("reference", ref8)
     save("reference_linear_tau", lt8)
 
     # Is the comparison meaningful: the volume covers part of the image and
     # is neither invisible nor saturated.
-    bg8 = to_8bit(np.asarray(scene.background, dtype=np.float64))
+    bg8 = pt.compare.to_8bit(np.asarray(scene.background, dtype=np.float64))
     if layer is not None:
-        base = to_8bit(color_pixels / 255.0)
+        base = pt.compare.to_8bit(color_pixels / 255.0)
         # What the volume is composited over: the opaque layer's colour, as
         # the reference has it (and the window holds it).
         under = color_pixels / 255.0
@@ -705,15 +629,15 @@ def main():
         m = metrics(rgb, lt8 if linear_tau else ref8)
         if volume is not None:
             # In float: RGB = C + (1 - A) * what lies behind, against the reference unrounded.
-            composited = volume[..., :3] + (1.0 - volume[..., 3:4]) * under
-            m["float"] = metrics(composited, ref_rgba[..., :3], scale=1.0)
+            composited = pt.compare.composite(volume, under)
+            m["float"] = metrics(composited, ref_rgba[..., :3])
         m["seconds"] = seconds
         if isinstance(mapper, pt.vtkPTVolumeMapper):
             m["ordering"] = m_ordering
         results[name] = m
         print(describe(name, m, seconds) + extra)
         save(name, rgb)
-        save(name + "_error_x10", error_image(rgb, lt8 if linear_tau else ref8))
+        save(name + "_error_x10", pt.compare.error_image(rgb, lt8 if linear_tau else ref8))
         check(all(math.isfinite(m[k]) or (k == "psnr" and m[k] == float("inf"))
                   for k in ("rmse", "psnr", "max")), "%s: metrics not finite" % name)
 

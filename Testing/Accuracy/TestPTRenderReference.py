@@ -12,16 +12,17 @@ method must agree with the reference, in 8 bits and (raw_float) in float: the sc
 the clipping range reset when camera.json has none, the background (and
 --background-grid), cell scalars and --component all reach both alike.
 Exit status: 0 pass, 1 fail. Run with the system Python (/usr/bin/python3:
-numpy and vtkmodules) under a display (the exact method needs OpenGL; the
+numpy and vtkmodules), PYTHONPATH = the build's lib/python3/site-packages
+(projectedtetra.compare and .images), under a display (the exact method needs OpenGL; the
 reference does not).
 """
 import argparse
 import json
-import math
 import os
 import sys
 
 import numpy as np
+from projectedtetra.compare import Difference, to_8bit
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from ptrendertest import (CUBE_CELL_SCALARS, CUBE_POINTS, TRANSPARENT_TF,  # noqa: E402
@@ -67,19 +68,17 @@ class Context(RunContext):
 
 
 def compare(name, image8, reference8, min_psnr, max_error):
-    d = np.abs(image8.astype(np.float64) - reference8.astype(np.float64)) / 255.0
-    rmse = float(np.sqrt(np.mean(d ** 2)))
-    psnr = float("inf") if rmse == 0 else 20 * math.log10(1 / rmse)
-    print("%s: PSNR %.2f dB, largest error %.4f (%g/255)" % (name, psnr, d.max(), 255 * d.max()))
-    check(psnr >= min_psnr, "%s: PSNR %.2f dB < %g dB" % (name, psnr, min_psnr))
-    check(d.max() <= max_error + 1e-9, "%s: largest error %g/255 > %g/255"
-          % (name, 255 * d.max(), 255 * max_error))
+    d = Difference(image8, reference8)
+    print("%s: PSNR %.2f dB, largest error %.4f (%g/255)" % (name, d.psnr, d.max, 255 * d.max))
+    check(d.psnr >= min_psnr, "%s: PSNR %.2f dB < %g dB" % (name, d.psnr, min_psnr))
+    check(d.max <= max_error + 1e-9, "%s: largest error %g/255 > %g/255"
+          % (name, 255 * d.max, 255 * max_error))
 
 
 def check_reference_outputs(raw, png, background):
     """The PNG is the raw RGB rounded; A = 1 - T in [0, 1] with the background where T = 1."""
     rgb = raw[..., :3].astype(np.float64)
-    check(np.array_equal(png, np.round(np.clip(rgb, 0, 1) * 255).astype(np.uint8)),
+    check(np.array_equal(png, to_8bit(rgb)),
           "the PNG is not the raw RGB rounded to 8 bits")
     alpha = raw[..., 3]
     check(alpha.min() >= 0 and alpha.max() <= 1, "raw alpha outside [0, 1]")

@@ -1,7 +1,8 @@
 # ptrender's command line: exit status and the one stderr line of every
 # failure, the built-in scene's PNG, --raw .npy and --frames JSON, scene files
 # and readers. Each test is one case of TestPTRender.py (run with the system
-# Python, which sees ParaView's vtkmodules and numpy); the bad files a case
+# Python, which sees ParaView's vtkmodules and numpy, and the build's package
+# projectedtetra, which reads the PNGs); the bad files a case
 # needs are written into its own folder under PT_TEST_OUTPUT_DIR at test
 # time. Cases on ../shared/data skip (status 125) when the file is absent.
 set(pt_cli_driver "${CMAKE_CURRENT_SOURCE_DIR}/TestPTRender.py")
@@ -76,6 +77,7 @@ foreach (case IN LISTS pt_cli_error_cases pt_cli_render_cases pt_cli_data_cases)
       --data-dir "${PT_DATA_DIR}"
       ${case})
   set_tests_properties(CommandLine_${case} PROPERTIES
+    ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
     SKIP_RETURN_CODE 125
     LABELS "cli"
     TIMEOUT 300)

@@ -6,7 +6,8 @@ usage: TestPTRender.py --ptrender EXE --output-dir DIR [--data-dir DIR] CASE
 Every case runs ptrender in its own folder DIR/CASE (created afresh), where
 it also writes the bad input files it needs. Exit status: 0 pass, 1 fail,
 125 skip (data file absent). Run with the system Python (/usr/bin/python3):
-it needs numpy, and vtkmodules to read PNGs.
+it needs numpy, and vtkmodules with the build's projectedtetra package
+(PYTHONPATH = the build's lib/python3/site-packages) to read PNGs.
 """
 import argparse
 import json

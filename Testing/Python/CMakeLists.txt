@@ -2,9 +2,6 @@
 # pipeline (vtkPTBinaryStarSource -> vtkPTTetrahedralize -> vtkPTVolumeMapper),
 # run by the system Python and, when present, by ParaView's pvpython. Both
 # compare against the one baseline Testing/Baseline/PythonPTVolume.png.
-set(pt_python_env
-  "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
-  "LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 set(pt_python_args
   "${CMAKE_CURRENT_SOURCE_DIR}/TestPTVolume.py"
   --baseline "${PT_BASELINE_DIR}/PythonPTVolume.png"
@@ -25,7 +22,7 @@ else ()
 endif ()
 
 set_tests_properties(${pt_python_tests} PROPERTIES
-  ENVIRONMENT "${pt_python_env}"
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
   SKIP_RETURN_CODE 125
   LABELS "python"
   TIMEOUT 300)
@@ -35,4 +32,4 @@ set_tests_properties(${pt_python_tests} PROPERTIES
 add_test(NAME PythonPTOrderings
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTOrderings.py" --data "${PT_DATA_DIR}")
 set_tests_properties(PythonPTOrderings PROPERTIES
-  ENVIRONMENT "${pt_python_env}" LABELS "python;ordering" TIMEOUT 600)
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;ordering" TIMEOUT 600)

@@ -19,12 +19,12 @@ import sys
 import numpy as np
 
 import projectedtetra as pt
-from vtkmodules.util.numpy_support import vtk_to_numpy
+from projectedtetra.compare import to_8bit
+from projectedtetra.images import reference_rgba, to_numpy
+from projectedtetra.scene import read_dataset, tetrahedra
 from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkImageData, vtkPiecewiseFunction, vtkUnstructuredGrid
 from vtkmodules.vtkFiltersCore import vtkAppendFilter
-from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow, vtkVolume,
                                          vtkVolumeProperty, vtkWindowToImageFilter)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (OpenGL factories)
@@ -53,10 +53,7 @@ def box_tets(origin, size, dims, field):
                 p = image.GetPoint(image.ComputePointId([i, j, k]))
                 values.InsertNextValue(field(*p))
     image.GetPointData().SetScalars(values)
-    tets = pt.vtkPTTetrahedralize()
-    tets.SetInputData(image)
-    tets.Update()
-    return tets.GetOutput()
+    return tetrahedra(image)
 
 
 def append(*grids):
@@ -146,7 +143,7 @@ def render(mesh, ordering, view):
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.Update()
-    image = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(SIZE, SIZE, -1)[::-1, :, :3] / 255.0
+    image = to_numpy(grab.GetOutput())[..., :3] / 255.0
     return image, mapper, renderer.GetActiveCamera(), volume.GetProperty()
 
 
@@ -160,8 +157,8 @@ def reference(mesh, camera, prop):
     ref.SetBackground(0, 0, 0)
     if not ref.Render():
         return None
-    rgba = vtk_to_numpy(ref.GetImage()).reshape(SIZE, SIZE, 4)
-    return np.round(np.clip(rgba[:, :, :3], 0, 1) * 255) / 255
+    # The 8-bit steps in float32, as the float32 image rounded and divided by 255 gave them.
+    return to_8bit(reference_rgba(ref)[..., :3]).astype(np.float32) / 255
 
 
 def main():
@@ -186,17 +183,11 @@ def main():
         if not os.path.exists(path):
             print("skip  %s: not found in --data %r" % (name, args.data))
             continue
-        reader = vtkUnstructuredGridReader() if name.endswith(".vtk") else vtkXMLUnstructuredGridReader()
-        reader.SetFileName(path)
-        reader.Update()
-        mesh = reader.GetOutput()
+        mesh = read_dataset(path)
         if array:
             mesh.GetPointData().SetActiveScalars(array)
         if mesh.GetCellType(0) != VTK_TETRA:  # the impeller is hexahedral
-            tets = pt.vtkPTTetrahedralize()
-            tets.SetInputData(mesh)
-            tets.Update()
-            mesh = tets.GetOutput()
+            mesh = tetrahedra(mesh)
         meshes.append((name, mesh, [(1, 0.6, 0.4), (-0.3, 1, 0.2)][:nviews]))
 
     for name, mesh, views in meshes:

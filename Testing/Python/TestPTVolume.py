@@ -17,7 +17,6 @@ and under pvpython. Without a baseline it writes the frame to
 DIR/NAME/PythonPTVolume.png and fails, saying so.
 """
 import argparse
-import math
 import os
 import sys
 
@@ -142,6 +141,7 @@ def check_volume_image(window, mapper, background):
     ordering (the A-buffer's resolve included), premultiplied float RGBA, rows bottom first,
     whose composite over the background the window holds rounded to 8 bits."""
     import numpy as np
+    from projectedtetra.compare import composite
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkFloatArray
 
@@ -174,7 +174,7 @@ def check_volume_image(window, mapper, background):
             pixels = vtkFloatArray()
             window.GetRGBAPixelData(0, 0, WIDTH - 1, HEIGHT - 1, 0, pixels)  # bottom first too
             shown = vtk_to_numpy(pixels).reshape(HEIGHT, WIDTH, 4)[..., :3]
-            composited = volume[..., :3] + (1.0 - volume[..., 3:]) * np.asarray(background)
+            composited = composite(volume, background)
             error = 255.0 * float(np.abs(composited - shown).max())
             alpha = volume[..., 3]
             print("volume image, %s: A in [%.4f, %.4f], largest |composite - window| %.3f/255"
@@ -187,23 +187,17 @@ def check_volume_image(window, mapper, background):
 
 def report_difference(image, baseline_path):
     """RMSE / PSNR / largest difference over RGB in [0, 1], for the log."""
-    import numpy as np
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
+    from projectedtetra.compare import Difference
+    from projectedtetra.images import read_png, to_numpy
 
-    reader = vtkPNGReader()
-    reader.SetFileName(baseline_path)
-    reader.Update()
-    base = reader.GetOutput()
-    if base.GetDimensions() != image.GetDimensions():
-        print("baseline is %s, image is %s" % (base.GetDimensions(), image.GetDimensions()))
+    base = read_png(baseline_path)[..., :3]
+    rgb = to_numpy(image)[..., :3]
+    if base.shape != rgb.shape:
+        print("baseline is %s, image is %s" % (base.shape, rgb.shape))
         return
-    a = vtk_to_numpy(image.GetPointData().GetScalars())[:, :3].astype(np.float64) / 255.0
-    b = vtk_to_numpy(base.GetPointData().GetScalars())[:, :3].astype(np.float64) / 255.0
-    rmse = float(np.sqrt(np.mean((a - b) ** 2)))
-    psnr = float("inf") if rmse == 0 else 20.0 * math.log10(1.0 / rmse)
+    d = Difference(rgb, base)
     print("against the baseline: RMSE %.5f, PSNR %.2f dB, largest difference %.4f"
-          % (rmse, psnr, float(np.abs(a - b).max())))
+          % (d.rmse, d.psnr, d.max))
 
 
 if __name__ == "__main__":
