@@ -10,6 +10,6 @@ add_test(NAME BenchmarkSmoke
     --output-dir "${pt_bench_output}/results"
     --cache-dir "${pt_bench_output}/cache")
 set_tests_properties(BenchmarkSmoke PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE};LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
   LABELS "benchmark"
   TIMEOUT 300)
