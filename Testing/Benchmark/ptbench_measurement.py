@@ -209,13 +209,10 @@ def skip_reason(cfg, mode, scene, method, view):
 
 def image_errors(img, ref):
     """RMSE, PSNR (peak 1), largest per-pixel error (max over channels), share of pixels off by > 4/255."""
-    import numpy as np
     from projectedtetra.compare import Difference
     d = Difference(img, ref)
-    # The share over 4/255 from each image divided by 255 first, as ptbench always did.
-    per_pixel = np.abs(img.astype(np.float64) / 255.0 - ref.astype(np.float64) / 255.0).max(axis=2)
     # 99 dB stands for identical pixels (the CSV and the charts need a finite number).
-    return d.rmse, min(99.0, d.psnr), d.max, float((per_pixel > 4.0 / 255.0).mean())
+    return d.rmse, min(99.0, d.psnr), d.max, d.fraction_over(4.0 / 255.0)
 
 
 def summarize_view(scene, view, method, cfg, info, status, load, refs):
