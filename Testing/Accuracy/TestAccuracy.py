@@ -11,9 +11,9 @@ to the data's bounds as VTK's renderer does) and background, by
     only, with each ordering forced (centroid, mpvo, order-independent),
   - vtkPTVolumeMapper's CLASSIC method (the 1990 paper, default ordering),
   - VTK's own vtkOpenGLProjectedTetrahedraMapper,
-  - vtkPTReferenceRenderer, the exact image of scene-format.md: with opacity
+  - vtkPTReferenceRenderer, the exact image of README.md's "Scene files": with opacity
     model "vtk" for our methods, and "linear-tau" for VTK's mapper, which is
-    what VTK's unstructured-grid mappers compute (scene-format.md).
+    what VTK's unstructured-grid mappers compute (README.md, "the exact image").
 Opaque props (the embedded sphere) are drawn by VTK; the reference gets
 their colour and depth as its opaque layer (rendered alone, no volume).
 

@@ -33,7 +33,7 @@ METHODS = {
 }
 
 
-# VTK's unstructured mappers compute the linear-tau model (scene-format.md);
+# VTK's unstructured mappers compute the linear-tau model (README.md, "the exact image");
 # the image-data ray caster behind vtkSmartVolumeMapper computes VTK's model.
 def compared_model(method):
     return "vtk" if method == "vtk-resample128" else "linear-tau"

@@ -1,6 +1,6 @@
 """ptbench: the scenes (the built-in scene, real meshes of ../shared/data, binary stars of a
 given size), their transfer functions and cameras, the scene files written beside the
-results (scene-format.md), and the exact reference images (cached as .npy).
+results (README.md, "Scene files"), and the exact reference images (cached as .npy).
 
 Driver side: the worker processes only read the prepared meshes (read_vtu).
 """

@@ -1,7 +1,7 @@
 """Scene files to VTK objects and back, and meshes to render.
 
-The scene files are those every tool of the project reads (scene-format.md
-in the project's shared folder): tf.json, a transfer function as
+The scene files are those every tool of the project reads (README.md,
+"Scene files and the exact image"): tf.json, a transfer function as
 {"color": [[s, r, g, b], ...], "opacity": [[s, a], ...], "unit_distance": d,
 "background": [r, g, b], optional "opacity_model"}, and camera.json, a
 vtkCamera as {"position", "focal_point", "view_up", "view_angle",
