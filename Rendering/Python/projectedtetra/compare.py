@@ -1,7 +1,7 @@
 """Image comparison as README.md ("the exact image") defines it: RMSE, PSNR
-(peak 1 on RGB in [0, 1]) and the largest per-pixel, per-channel error; and the steps that make two images comparable:
-rounding to 8 bits as a window stores them, compositing a premultiplied image over its
-background.
+(peak 1 on RGB in [0, 1]) and the largest per-pixel, per-channel error; and the
+steps that make two images comparable: rounding to 8 bits as a window stores
+them, compositing a premultiplied image over its background.
 
     from projectedtetra import compare
     d = compare.Difference(window_rgb, compare.to_8bit(reference_rgba[..., :3]))
