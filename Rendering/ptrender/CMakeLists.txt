@@ -1,12 +1,16 @@
 # ptrender: the command-line renderer (see `ptrender --help`).
 add_executable(ptrender
   ptrender.cxx
+  ptDiagnostics.cxx
+  ptDiagnostics.h
   ptInput.cxx
   ptInput.h
   ptProgressBar.cxx
   ptProgressBar.h
   ptScene.cxx
-  ptScene.h)
+  ptScene.h
+  ptTiming.cxx
+  ptTiming.h)
 target_link_libraries(ptrender PRIVATE PT::Rendering PT::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOImage VTK::IOLegacy VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle

@@ -2,11 +2,12 @@
 // Run `ptrender --help` for the options; scene files follow
 // /work/shared/scene-format.md (see ptScene.h), inputs are read as in ptInput.h.
 
+#include "ptDiagnostics.h"
 #include "ptInput.h"
 #include "ptProgressBar.h"
 #include "ptScene.h"
+#include "ptTiming.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkCellDataToPointData.h"
@@ -14,9 +15,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkLogger.h"
 #include "vtkNew.h"
-#include "vtkOutputWindow.h"
 #include "vtkPNGWriter.h"
 #include "vtkPTBuiltInScene.h"
 #include "vtkPTMPVOSort.h"
@@ -41,23 +40,25 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iomanip>
 #include "vtkSMPTools.h"
 #include <vtksys/SystemTools.hxx>
 
 #include <iostream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+using ptrender::Clock;
+using ptrender::Diagnostics;
 using ptrender::Error;
+using ptrender::Fixed;
+using ptrender::Median;
+using ptrender::Seconds;
 
 namespace
 {
@@ -418,137 +419,7 @@ void CheckWritable(const std::string& path, const char* option)
 }
 
 // ---------------------------------------------------------------------------
-// VTK errors and warnings: one line each.
-
-/// "ERROR: In file.cxx, line 12\nvtkFoo (0x1234): message\n\n" -> "vtkFoo: message"
-std::string OneLine(const char* text)
-{
-  std::string s = text ? text : "";
-  for (const char* prefix : { "ERROR: In ", "Warning: In ", "Generic Warning: In " })
-  {
-    if (s.rfind(prefix, 0) == 0)
-    {
-      const auto nl = s.find('\n');
-      s = nl == std::string::npos ? std::string() : s.substr(nl + 1);
-      break;
-    }
-  }
-  static const std::regex pointer(R"( \(0x[0-9a-fA-F]+\))");
-  static const std::regex space(R"(\s+)");
-  s = std::regex_replace(s, pointer, "");
-  s = std::regex_replace(s, space, " ");
-  const auto b = s.find_first_not_of(' ');
-  const auto e = s.find_last_not_of(' ');
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
-
-/**
- * Observes ErrorEvent / WarningEvent on the objects ptrender drives and on
- * the output window (which every other VTK object reports to). The first
- * error is kept and Check() turns it into an Error; warnings (and notes) are
- * kept too and printed, one "ptrender: warning:" line each, when the run
- * succeeds.
- */
-class Diagnostics
-{
-public:
-  Diagnostics()
-  {
-    this->Callback->SetCallback(&Diagnostics::OnEvent);
-    this->Callback->SetClientData(this);
-    // loguru would print a second, multi-line copy of every message.
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-    vtkOutputWindow* window = vtkOutputWindow::GetInstance();
-    window->SetDisplayMode(vtkOutputWindow::NEVER);
-    this->Observe(window);
-  }
-  ~Diagnostics() { vtkOutputWindow::GetInstance()->RemoveObserver(this->Callback); }
-  Diagnostics(const Diagnostics&) = delete;
-  Diagnostics& operator=(const Diagnostics&) = delete;
-
-  void Observe(vtkObject* object)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-  static void ObserveAlgorithm(vtkAlgorithm* algorithm, void* self)
-  {
-    static_cast<Diagnostics*>(self)->Observe(algorithm);
-  }
-
-  /**
-   * Throws Error(status, prefix + first error) if any error was reported;
-   * the warnings that came with it are dropped (one line per failure).
-   */
-  void Check(int status, const std::string& prefix)
-  {
-    if (!this->FirstError.empty())
-    {
-      std::string message = prefix + this->FirstError;
-      this->FirstError.clear();
-      this->Messages.clear();
-      throw Error(status, message);
-    }
-  }
-
-  /// A "ptrender: note:" line, printed with the warnings.
-  void Note(const std::string& text) { this->Messages.push_back("ptrender: note: " + text); }
-
-  /**
-   * Prints the warnings and notes, one line each, on stderr. Called once
-   * the run has succeeded, so that a failure is always exactly one line.
-   */
-  void FlushMessages()
-  {
-    for (const auto& line : this->Messages)
-    {
-      std::cerr << line << std::endl;
-    }
-    this->Messages.clear();
-  }
-
-private:
-  static void OnEvent(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto* self = static_cast<Diagnostics*>(clientData);
-    std::string text = OneLine(static_cast<const char*>(callData));
-    if (text.empty())
-    {
-      text = "unspecified VTK error";
-    }
-    if (event == vtkCommand::ErrorEvent)
-    {
-      if (self->FirstError.empty())
-      {
-        self->FirstError = text;
-      }
-    }
-    else
-    {
-      self->Messages.push_back("ptrender: warning: " + text);
-    }
-  }
-
-  vtkNew<vtkCallbackCommand> Callback;
-  std::string FirstError;
-  std::vector<std::string> Messages;
-};
-
-// ---------------------------------------------------------------------------
 // Rendering helpers
-
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point since)
-{
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-std::string Fixed(double seconds, int digits = 4)
-{
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << seconds;
-  return s.str();
-}
 
 double Diagonal(const double bounds[6])
 {
@@ -676,17 +547,6 @@ void WriteNpy(const std::string& path, const std::vector<float>& data, int width
   {
     throw Error(1, path + ": cannot write (" + std::strerror(errno) + ")");
   }
-}
-
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-  {
-    return 0;
-  }
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // ---------------------------------------------------------------------------

@@ -1,0 +1,113 @@
+// Diagnostics: VTK errors and warnings as ptrender's one-line messages (see ptDiagnostics.h).
+
+#include "ptDiagnostics.h"
+
+#include "ptScene.h" // For ptrender::Error
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkLogger.h"
+#include "vtkOutputWindow.h"
+
+#include <iostream>
+#include <regex>
+
+namespace ptrender
+{
+
+std::string OneLine(const char* text)
+{
+  std::string s = text ? text : "";
+  for (const char* prefix : { "ERROR: In ", "Warning: In ", "Generic Warning: In " })
+  {
+    if (s.rfind(prefix, 0) == 0)
+    {
+      const auto nl = s.find('\n');
+      s = nl == std::string::npos ? std::string() : s.substr(nl + 1);
+      break;
+    }
+  }
+  static const std::regex pointer(R"( \(0x[0-9a-fA-F]+\))");
+  static const std::regex space(R"(\s+)");
+  s = std::regex_replace(s, pointer, "");
+  s = std::regex_replace(s, space, " ");
+  const auto b = s.find_first_not_of(' ');
+  const auto e = s.find_last_not_of(' ');
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+Diagnostics::Diagnostics()
+{
+  this->Callback->SetCallback(&Diagnostics::OnEvent);
+  this->Callback->SetClientData(this);
+  // loguru would print a second, multi-line copy of every message.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkOutputWindow* window = vtkOutputWindow::GetInstance();
+  window->SetDisplayMode(vtkOutputWindow::NEVER);
+  this->Observe(window);
+}
+
+Diagnostics::~Diagnostics()
+{
+  vtkOutputWindow::GetInstance()->RemoveObserver(this->Callback);
+}
+
+void Diagnostics::Observe(vtkObject* object)
+{
+  object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+}
+
+void Diagnostics::ObserveAlgorithm(vtkAlgorithm* algorithm, void* self)
+{
+  static_cast<Diagnostics*>(self)->Observe(algorithm);
+}
+
+void Diagnostics::Check(int status, const std::string& prefix)
+{
+  if (!this->FirstError.empty())
+  {
+    std::string message = prefix + this->FirstError;
+    this->FirstError.clear();
+    this->Messages.clear();
+    throw Error(status, message);
+  }
+}
+
+void Diagnostics::Note(const std::string& text)
+{
+  this->Messages.push_back("ptrender: note: " + text);
+}
+
+void Diagnostics::FlushMessages()
+{
+  for (const auto& line : this->Messages)
+  {
+    std::cerr << line << std::endl;
+  }
+  this->Messages.clear();
+}
+
+void Diagnostics::OnEvent(vtkObject*, unsigned long event, void* clientData, void* callData)
+{
+  auto* self = static_cast<Diagnostics*>(clientData);
+  std::string text = OneLine(static_cast<const char*>(callData));
+  if (text.empty())
+  {
+    text = "unspecified VTK error";
+  }
+  if (event == vtkCommand::ErrorEvent)
+  {
+    if (self->FirstError.empty())
+    {
+      self->FirstError = text;
+    }
+  }
+  else
+  {
+    self->Messages.push_back("ptrender: warning: " + text);
+  }
+}
+
+} // namespace ptrender
