@@ -3,6 +3,8 @@ add_executable(ptrender
   ptrender.cxx
   ptDiagnostics.cxx
   ptDiagnostics.h
+  ptImageOutput.cxx
+  ptImageOutput.h
   ptInput.cxx
   ptInput.h
   ptProgressBar.cxx

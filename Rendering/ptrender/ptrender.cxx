@@ -3,6 +3,7 @@
 // /work/shared/scene-format.md (see ptScene.h), inputs are read as in ptInput.h.
 
 #include "ptDiagnostics.h"
+#include "ptImageOutput.h"
 #include "ptInput.h"
 #include "ptProgressBar.h"
 #include "ptScene.h"
@@ -16,7 +17,6 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPTBuiltInScene.h"
 #include "vtkPTMPVOSort.h"
 #include "vtkPTReferenceRenderer.h"
@@ -41,10 +41,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include "vtkSMPTools.h"
 #include <vtksys/SystemTools.hxx>
 
@@ -57,6 +55,7 @@ using ptrender::Clock;
 using ptrender::Diagnostics;
 using ptrender::Error;
 using ptrender::Fixed;
+using ptrender::GridImage;
 using ptrender::Median;
 using ptrender::Seconds;
 
@@ -443,28 +442,6 @@ void OrbitCamera(vtkRenderer* renderer, double azimuth, double elevation)
   renderer->ResetCamera();
 }
 
-/// The paper's background (section 3): white 1-pixel lines every `spacing` pixels on black.
-vtkSmartPointer<vtkImageData> GridImage(int width, int height, int spacing)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(width, height, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* pixels = static_cast<unsigned char*>(image->GetScalarPointer());
-  const int offset = spacing / 2;
-  for (int y = 0; y < height; ++y)
-  {
-    // rows counted from the top of the image, as in the PNG
-    const bool row = ((height - 1 - y) % spacing) == offset;
-    for (int x = 0; x < width; ++x)
-    {
-      const unsigned char v = (row || (x % spacing) == offset) ? 255 : 0;
-      unsigned char* p = pixels + 3 * (static_cast<size_t>(y) * width + x);
-      p[0] = p[1] = p[2] = v;
-    }
-  }
-  return image;
-}
-
 /// An image (GridImage) as the renderer's background texture.
 vtkSmartPointer<vtkTexture> BackgroundTexture(vtkImageData* image)
 {
@@ -475,78 +452,6 @@ vtkSmartPointer<vtkTexture> BackgroundTexture(vtkImageData* image)
   texture->RepeatOff();
   texture->EdgeClampOn();
   return texture;
-}
-
-/// The mapper's volume image (GetLastVolumeImage: premultiplied RGBA, rows
-/// bottom first) composited over the background in float, as the exact image
-/// of scene-format.md: RGB = C + (1 - A) * background, where the background
-/// is `grid` pixel by pixel when given (8-bit RGB, rows bottom first) and the
-/// flat `background` otherwise; A stays the volume's opacity. Rows top first.
-std::vector<float> CompositeOverBackground(
-  vtkImageData* volume, const double background[3], vtkImageData* grid)
-{
-  int dims[3];
-  volume->GetDimensions(dims);
-  const int width = dims[0], height = dims[1];
-  const float* in = static_cast<const float*>(volume->GetScalarPointer());
-  const unsigned char* under =
-    grid ? static_cast<const unsigned char*>(grid->GetScalarPointer()) : nullptr;
-  std::vector<float> pixels(static_cast<size_t>(width) * height * 4);
-  for (int y = 0; y < height; ++y)
-  {
-    const size_t row = static_cast<size_t>(y) * width; // bottom first, as in VTK
-    float* out = pixels.data() + static_cast<size_t>(height - 1 - y) * width * 4;
-    for (int x = 0; x < width; ++x)
-    {
-      const float* c = in + 4 * (row + x);
-      const float transmitted = 1.0f - c[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        const double b = under ? under[3 * (row + x) + k] / 255.0 : background[k];
-        out[4 * x + k] = c[k] + transmitted * static_cast<float>(b);
-      }
-      out[4 * x + 3] = c[3];
-    }
-  }
-  return pixels;
-}
-
-/// NumPy .npy v1.0: float32 little endian, shape (H, W, 4), C order.
-void WriteNpy(const std::string& path, const std::vector<float>& data, int width, int height)
-{
-  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" +
-    std::to_string(height) + ", " + std::to_string(width) + ", 4), }";
-  const size_t preamble = 10; // magic (6) + version (2) + header length (2)
-  header.append((64 - (preamble + header.size() + 1) % 64) % 64, ' ');
-  header += '\n';
-  std::string bytes("\x93NUMPY\x01\x00", 8);
-  bytes += static_cast<char>(header.size() & 0xff);
-  bytes += static_cast<char>((header.size() >> 8) & 0xff);
-  bytes += header;
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  const uint16_t probe = 1;
-  const bool little = *reinterpret_cast<const unsigned char*>(&probe) == 1;
-  if (little)
-  {
-    out.write(reinterpret_cast<const char*>(data.data()),
-      static_cast<std::streamsize>(data.size() * sizeof(float)));
-  }
-  else
-  {
-    for (float f : data)
-    {
-      char b[4];
-      std::memcpy(b, &f, 4);
-      std::reverse(b, b + 4);
-      out.write(b, 4);
-    }
-  }
-  out.flush();
-  if (!out)
-  {
-    throw Error(1, path + ": cannot write (" + std::strerror(errno) + ")");
-  }
 }
 
 // ---------------------------------------------------------------------------
@@ -615,30 +520,6 @@ vtkSmartPointer<vtkUnstructuredGrid> ReferenceMesh(vtkDataSet* data, vtkUnstruct
   return mesh;
 }
 
-/// The reference's image (row 0 at the top, premultiplied RGBA over the background) as 8-bit RGB.
-vtkSmartPointer<vtkImageData> ReferencePNGImage(vtkFloatArray* rgba, int width, int height)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(width, height, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
-  const float* in = rgba->GetPointer(0);
-  for (int y = 0; y < height; ++y)
-  {
-    const float* src = in + 4 * static_cast<size_t>(height - 1 - y) * width; // VTK: bottom first
-    unsigned char* dst = out + 3 * static_cast<size_t>(y) * width;
-    for (int x = 0; x < width; ++x)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const double v = std::min(1.0, std::max(0.0, static_cast<double>(src[4 * x + k])));
-        dst[3 * x + k] = static_cast<unsigned char>(std::lround(255.0 * v));
-      }
-    }
-  }
-  return image;
-}
-
 struct ReferenceScene
 {
   vtkDataSet* Data;
@@ -697,16 +578,7 @@ int RunReference(const Options& opt, const ReferenceScene& scene, Diagnostics& d
   if (!opt.Output.empty())
   {
     start = Clock::now();
-    vtkNew<vtkPNGWriter> writer;
-    diagnostics.Observe(writer);
-    writer->SetFileName(opt.Output.c_str());
-    writer->SetInputData(ReferencePNGImage(rgba, w, h));
-    writer->Write();
-    diagnostics.Check(1, opt.Output + ": ");
-    if (writer->GetErrorCode() != 0)
-    {
-      throw Error(1, opt.Output + ": cannot write the PNG");
-    }
+    ptrender::WritePNG(opt.Output, ptrender::RGBImage(rgba, w, h), diagnostics);
     report << "ptrender: wrote " << opt.Output << " [" << Fixed(Seconds(start)) << " s]"
            << std::endl;
   }
@@ -715,7 +587,7 @@ int RunReference(const Options& opt, const ReferenceScene& scene, Diagnostics& d
     start = Clock::now();
     const float* src = rgba->GetPointer(0);
     std::vector<float> pixels(src, src + static_cast<size_t>(w) * h * 4); // row 0 at the top
-    WriteNpy(opt.Raw, pixels, w, h);
+    ptrender::WriteNpy(opt.Raw, pixels, w, h);
     report << "ptrender: wrote " << opt.Raw << " (float32 " << h << " x " << w
            << " x 4, A = 1 - T) [" << Fixed(Seconds(start)) << " s]" << std::endl;
   }
@@ -1027,16 +899,8 @@ int Run(const Options& opt)
     grab->ReadFrontBufferOff();
     grab->ShouldRerenderOff();
     grab->SetInputBufferTypeToRGB();
-    vtkNew<vtkPNGWriter> writer;
-    diagnostics.Observe(writer);
-    writer->SetFileName(opt.Output.c_str());
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->Write();
-    diagnostics.Check(1, opt.Output + ": ");
-    if (writer->GetErrorCode() != 0)
-    {
-      throw Error(1, opt.Output + ": cannot write the PNG");
-    }
+    grab->Update();
+    ptrender::WritePNG(opt.Output, grab->GetOutput(), diagnostics);
     report << "ptrender: wrote " << opt.Output << " [" << Fixed(Seconds(start)) << " s]"
            << std::endl;
   }
@@ -1052,9 +916,9 @@ int Run(const Options& opt)
       throw Error(1, opt.Raw + ": the mapper captured no float image of the volume");
     }
     const std::vector<float> pixels =
-      CompositeOverBackground(volumeImage, tf.Background.data(), grid);
+      ptrender::CompositeOverBackground(volumeImage, tf.Background.data(), grid);
     mapper->CaptureVolumeImageOff(); // --frames times the mapper without the readback
-    WriteNpy(opt.Raw, pixels, w, h);
+    ptrender::WriteNpy(opt.Raw, pixels, w, h);
     report << "ptrender: wrote " << opt.Raw << " (float32 " << h << " x " << w
            << " x 4, float over the background, A = the volume's opacity) ["
            << Fixed(Seconds(start)) << " s]" << std::endl;
