@@ -3,10 +3,14 @@ add_executable(ptrender
   ptrender.cxx
   ptDiagnostics.cxx
   ptDiagnostics.h
+  ptHelp.cxx
+  ptHelp.h
   ptImageOutput.cxx
   ptImageOutput.h
   ptInput.cxx
   ptInput.h
+  ptOptions.cxx
+  ptOptions.h
   ptProgressBar.cxx
   ptProgressBar.h
   ptScene.cxx
@@ -16,7 +20,7 @@ add_executable(ptrender
 target_link_libraries(ptrender PRIVATE PT::Rendering PT::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOImage VTK::IOLegacy VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle
-  VTK::nlohmannjson VTK::vtksys)
+  VTK::cli11 VTK::nlohmannjson VTK::vtksys)
 vtk_module_autoinit(TARGETS ptrender MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::InteractionStyle)
 

@@ -1,0 +1,150 @@
+// The text of `ptrender --help` (see ptHelp.h).
+
+#include "ptHelp.h"
+
+#include "vtkPTVolumeMapper.h"
+
+namespace ptrender
+{
+
+const char* const Usage =
+  "usage: ptrender [--input FILE] [--scalar NAME] [--component K|magnitude] [--tf tf.json] "
+  "[--camera camera.json] [--size W H] [--method NAME] [--sort ORDERING] "
+  "[--integration exponential|linear] "
+  "[--opacity-model vtk|linear-tau] [--output out.png] [--raw out.npy] [--frames N] "
+  "[--background-grid] [--save-tf FILE] [--save-camera FILE] [--help]";
+
+// Internal linkage (const): only HelpText() shows it.
+const char* const Help = R"(
+Renders a tetrahedral (or any volumetric) data set with the Projected
+Tetrahedra mapper, vtkPTVolumeMapper, offscreen, and writes a PNG; or, with
+--method reference, computes the exact image of scene-format.md on the CPU
+(vtkPTReferenceRenderer, no OpenGL) for the same scene.
+
+Input
+  --input FILE        .vtu .vti .vts .vtr .vtm .pvtu .pvti .pvts .pvtr (VTK XML),
+                      .vtk (legacy, any data set type), .ex2 .exo .e .g (Exodus II,
+                      all nodal and element variables, first time step; blocks
+                      merged), .mha .mhd (MetaImage), .nrrd .nhdr. Polygonal data
+                      is refused. Cells that are not tetrahedra are split by
+                      vtkPTTetrahedralize (0-, 1-, 2-D cells are dropped).
+                      Without --input: the built-in scene (vtkPTBuiltInScene): the
+                      paper's binary star, vtkPTBinaryStarSource (33x33x15 grid,
+                      point scalars "density" in [0, 1]) through vtkPTTetrahedralize
+                      (71,680 tetrahedra), with its transfer function and camera.
+  --scalar NAME       point array to render. Default: the active point scalars,
+                      else the first point array that is not an id array. A cell
+                      array (when no point array has that name, or the data has
+                      only cell arrays) is averaged to the points by the mapper
+                      (CellScalarsToPoints); a note on stderr says so.
+  --component K|magnitude
+                      component of a multi-component array (default 0).
+
+Scene (file formats: scene-format.md). tf.json needs color, opacity (sorted
+by s, values in [0, 1]), unit_distance (> 0) and background; opacity_model is
+optional. camera.json needs position, focal_point, view_up, and view_angle
+(perspective) or parallel_scale (parallel_projection: true); parallel_projection
+(default false) and clipping_range are optional. Other keys are ignored.
+  --tf tf.json        transfer function. Default: colour dark blue -> orange ->
+                      white over the scalar range, opacity 0 up to 5% of the range
+                      rising linearly to 0.6 at its top, unit_distance = diagonal of
+                      the bounds / 20, background black. The built-in scene has its
+                      own (see --save-tf).
+  --camera camera.json
+                      camera. Default: ResetCamera on the data after turning the
+                      view 30 degrees in azimuth and 20 in elevation (the
+                      built-in scene: a 30-degree perspective from above and to the
+                      side of the two lobes, its own clipping range). Without
+                      clipping_range the clipping range is reset to the data's
+                      bounds (ResetCameraClippingRange) for every frame.
+  --save-tf FILE, --save-camera FILE
+                      write the transfer function / camera actually used (clipping
+                      range included), in the same format, for other tools.
+  --opacity-model vtk|linear-tau
+                      overrides the tf.json "opacity_model" (default vtk).
+  --integration exponential|linear
+                      section 2.5 opacity at the thick vertex (default exponential).
+  --sort automatic|centroid|mpvo|order-independent
+                      visibility ordering (default automatic: MPVO, or the
+                      per-pixel A-buffer when the mesh is not convex or the
+                      order has cycles; --frames reports the one used).
+  --method NAME       rendering method of vtkPTVolumeMapper (default classic,
+                      the 1990 paper); known: @METHODS@. Or `reference`: the
+                      exact CPU ray caster vtkPTReferenceRenderer instead of the
+                      mapper, for the same mesh, scalars, transfer function,
+                      opacity model, background (--background-grid included)
+                      and camera (its clipping range reset to the data's bounds
+                      exactly as for the mapper when camera.json has none). It
+                      needs no display. --integration does not apply to it.
+  --background-grid   the paper's section 3 background: thin white lines every
+                      32 pixels on black, behind the volume (replaces the
+                      tf.json background).
+
+Output
+  --size W H          image size in pixels (default 512 512).
+  --output out.png    RGB PNG of the first frame (default ./ptrender.png).
+  --raw out.npy       the first frame as float32 H x W x 4 RGBA (NumPy .npy v1.0),
+                      row 0 at the top, in float throughout: the mapper's own
+                      float buffer (vtkPTVolumeMapper::GetLastVolumeImage,
+                      premultiplied C and opacity A of the volume alone), with
+                      RGB = C + (1 - A) * background composited here in float
+                      (tf.json's background, or the grid of --background-grid)
+                      and A the volume's opacity. The PNG is the 8-bit window,
+                      so it differs from RGB by its rounding (the window has 8
+                      bits per channel). With --method reference: RGB is the
+                      exact pixel C + T * background and A = 1 - T (T the
+                      pixel ray's transmittance), the same convention, so the
+                      two compare directly; its PNG holds RGB rounded to 8 bits.
+  --frames N          after the first frame, render N more while orbiting the
+                      camera by 360/N degrees in azimuth each, and print one JSON
+                      line on stdout:
+                      {"frames":N,"tetrahedra":T,"triangles":median,
+                       "median_s":{"sort":..,"classify_decompose":..,"draw":..,
+                       "total":..},"method":"classic","size":[W,H]}
+                      (total is the wall time of vtkRenderWindow::Render plus
+                      glFinish). With --method reference every frame is computed
+                      again: "method":"reference", "triangles":0, an extra
+                      "segments" (median ray-tetrahedron segments), and median_s
+                      has total = the wall time of vtkPTReferenceRenderer::Render
+                      and 0 for the mapper's stages. With --frames the progress
+                      report goes to stderr so that stdout holds only that line.
+
+Without --frames, stdout reports what was read and how long each stage took
+(read input, tetrahedralize, first frame with the mapper's sort,
+classify+decompose and draw times, write). The mapper's SynchronizeTiming is
+on, so draw times include the rasterization. With --method reference the
+first frame reports the reference's wall time, threads, ray segments and
+integrated pieces.
+
+Exit status: 0 success; 2 bad usage or input (unknown option, missing or
+unreadable file, malformed tf.json or camera.json, unknown scalar, no 3-D
+cells); 1 rendering failure (including any VTK error while rendering). Every
+failure prints exactly one line on stderr, "ptrender: error: ...". Warnings
+from VTK and notes (one line each, "ptrender: warning: ...", "ptrender:
+note: ...") are printed on stderr once a run has succeeded.
+
+On a terminal (stderr a tty), a stage that runs for more than a second
+(tetrahedralize, the first frame's MPVO face adjacency, a reference render)
+shows a one-line progress bar on stderr, cleared when it ends;
+PTRENDER_PROGRESS_DELAY=seconds changes that second. Never when stderr is
+redirected.
+)";
+
+std::string KnownMethods()
+{
+  std::string names;
+  for (int m = 0; vtkPTVolumeMapper::GetMethodName(m); ++m)
+  {
+    names += (m ? ", " : "") + std::string(vtkPTVolumeMapper::GetMethodName(m));
+  }
+  return names;
+}
+
+std::string HelpText()
+{
+  std::string help = Help;
+  help.replace(help.find("@METHODS@"), 9, KnownMethods());
+  return std::string(Usage) + "\n" + help;
+}
+
+} // namespace ptrender

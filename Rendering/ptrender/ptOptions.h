@@ -1,0 +1,56 @@
+/**
+ * @file ptOptions.h
+ * @brief ptrender's command line: the options and their parsing (the text of --help: ptHelp.h).
+ *
+ * Parsed with CLI11 (VTK::cli11): CLI11 splits the command line and collects
+ * each option's values; ptrender then checks the values in command-line
+ * order, so that the first mistake is the one reported, and with its own
+ * messages (the command-line tests check them): a malformed command line
+ * (unknown option, missing value) is "<what>; usage: ptrender ...", a bad
+ * value is the message alone; both throw Error with exit status 2.
+ */
+#ifndef ptOptions_h
+#define ptOptions_h
+
+#include "vtkPTVolumeMapper.h" // For the method, ordering and integration enums
+
+#include <string>
+
+namespace ptrender
+{
+
+/// What the command line asked for; the defaults are those of `ptrender --help`.
+struct Options
+{
+  std::string Input; ///< empty: the built-in scene
+  std::string Scalar;
+  int Component = 0; ///< -1: magnitude
+  std::string TF;
+  std::string Camera;
+  int Size[2] = { 512, 512 };
+  int Method = vtkPTVolumeMapper::CLASSIC;
+  int Ordering = vtkPTVolumeMapper::ORDERING_AUTOMATIC;
+  bool Reference = false; ///< --method reference: vtkPTReferenceRenderer, not the mapper
+  int Integration = vtkPTVolumeMapper::EXPONENTIAL;
+  std::string OpacityModel; ///< "vtk" or "linear-tau"; empty: from tf.json
+  std::string Output = "ptrender.png";
+  std::string Raw;
+  int Frames = 0;
+  bool BackgroundGrid = false;
+  std::string SaveTF;
+  std::string SaveCamera;
+};
+
+/// Parses the command line into `options`; false when --help was asked for. Throws Error(2, ...).
+bool ParseOptions(int argc, char* argv[], Options& options);
+
+/**
+ * Fails early, Error(2, ...), when an output file (--output, --raw,
+ * --save-tf, --save-camera) cannot be created where asked: its directory is
+ * missing or the path is a directory.
+ */
+void CheckOutputPaths(const Options& options);
+
+} // namespace ptrender
+
+#endif
