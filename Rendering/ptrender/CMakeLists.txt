@@ -9,6 +9,8 @@ add_executable(ptrender
   ptImageOutput.h
   ptInput.cxx
   ptInput.h
+  ptMesh.cxx
+  ptMesh.h
   ptOptions.cxx
   ptOptions.h
   ptProgressBar.cxx
@@ -16,7 +18,9 @@ add_executable(ptrender
   ptScene.cxx
   ptScene.h
   ptTiming.cxx
-  ptTiming.h)
+  ptTiming.h
+  ptView.cxx
+  ptView.h)
 target_link_libraries(ptrender PRIVATE PT::Rendering PT::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOImage VTK::IOLegacy VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle

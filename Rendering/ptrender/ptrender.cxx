@@ -6,10 +6,12 @@
 #include "ptHelp.h"
 #include "ptImageOutput.h"
 #include "ptInput.h"
+#include "ptMesh.h"
 #include "ptOptions.h"
 #include "ptProgressBar.h"
 #include "ptScene.h"
 #include "ptTiming.h"
+#include "ptView.h"
 
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -19,17 +21,13 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPTBuiltInScene.h"
 #include "vtkPTMPVOSort.h"
 #include "vtkPTReferenceRenderer.h"
-#include "vtkPTTetrahedralize.h"
 #include "vtkPTVolumeMapper.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkTexture.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -63,43 +61,6 @@ using ptrender::Seconds;
 
 namespace
 {
-// ---------------------------------------------------------------------------
-// Rendering helpers
-
-double Diagonal(const double bounds[6])
-{
-  return std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-}
-
-/// The default orientation turned by azimuth and elevation, then ResetCamera on the props.
-void OrbitCamera(vtkRenderer* renderer, double azimuth, double elevation)
-{
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(0, 0, 1);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetViewAngle(30);
-  camera->ParallelProjectionOff();
-  camera->Azimuth(azimuth);
-  camera->Elevation(elevation);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCamera();
-}
-
-/// An image (GridImage) as the renderer's background texture.
-vtkSmartPointer<vtkTexture> BackgroundTexture(vtkImageData* image)
-{
-  auto texture = vtkSmartPointer<vtkTexture>::New();
-  texture->SetInputData(image);
-  texture->InterpolateOff();
-  texture->MipmapOff();
-  texture->RepeatOff();
-  texture->EdgeClampOn();
-  return texture;
-}
-
 // ---------------------------------------------------------------------------
 // --method reference
 
@@ -282,218 +243,29 @@ int Run(const Options& opt)
 
   // Everything the user gave is checked before any work is done.
   ptrender::CheckOutputPaths(opt);
-  ptrender::TransferFunction tf;
-  ptrender::Camera sceneCamera;
-  if (!opt.TF.empty())
-  {
-    tf = ptrender::ReadTransferFunction(opt.TF);
-  }
-  if (!opt.Camera.empty())
-  {
-    sceneCamera = ptrender::ReadCamera(opt.Camera);
-  }
+  const ptrender::SceneFiles files = ptrender::ReadSceneFiles(opt);
 
-  // --- read input
-  auto start = Clock::now();
-  vtkSmartPointer<vtkDataSet> data;
-  std::string where, description;
-  const bool builtin = opt.Input.empty();
-  if (builtin)
-  {
-    // vtkPTBinaryStarSource through vtkPTTetrahedralize, errors reported
-    // through the output window.
-    data.TakeReference(vtkPTBuiltInScene::NewMesh());
-    diagnostics.Check(1, "built-in scene: ");
-    where = "built-in scene";
-    description = "built-in scene (vtkPTBuiltInScene: vtkPTBinaryStarSource + vtkPTTetrahedralize): ";
-  }
-  else
-  {
-    try
-    {
-      data = ptrender::ReadDataSet(opt.Input, &Diagnostics::ObserveAlgorithm, &diagnostics);
-    }
-    catch (const Error&)
-    {
-      diagnostics.Check(2, opt.Input + ": "); // the reader's own error says more
-      throw;
-    }
-    diagnostics.Check(2, opt.Input + ": ");
-    where = opt.Input;
-    description = opt.Input + ": ";
-  }
-  description += ptrender::DescribeDataSet(data);
-  const double readTime = Seconds(start);
-  report << "ptrender: read " << description << " [" << Fixed(readTime) << " s]" << std::endl;
+  ptrender::Mesh mesh = ptrender::ReadMesh(opt, diagnostics, report);
+  ptrender::Tetrahedralize(mesh, diagnostics, report);
 
-  // --- scalars
-  const ptrender::ScalarChoice scalars = ptrender::ChooseScalars(data, opt.Scalar, where);
-  const std::string scalarLabel = scalars.Name.empty() ? "(unnamed)" : "'" + scalars.Name + "'";
-  const int components = scalars.Array->GetNumberOfComponents();
-  if (opt.Component >= components)
-  {
-    throw Error(2, where + ": array " + scalarLabel + " has " + std::to_string(components) +
-        " component(s); --component " + std::to_string(opt.Component) + " does not exist");
-  }
-  if (scalars.CellData)
-  {
-    diagnostics.Note(
-      scalarLabel + " is cell data; the mapper averages it to the points (CellScalarsToPoints)");
-  }
-  double range[2];
-  scalars.Array->GetRange(range, components == 1 ? 0 : opt.Component);
-
-  // --- tetrahedralize
-  start = Clock::now();
-  vtkNew<vtkPTTetrahedralize> tetrahedralize;
-  diagnostics.Observe(tetrahedralize);
-  tetrahedralize->SetInputData(data);
-  {
-    ptrender::ProgressBar bar("tetrahedralize");
-    bar.Observe(tetrahedralize);
-    tetrahedralize->Update();
-  }
-  diagnostics.Check(1, "tetrahedralize: ");
-  vtkUnstructuredGrid* tets = tetrahedralize->GetOutput();
-  const double tetTime = Seconds(start);
-  if (!tets || tets->GetNumberOfCells() == 0)
-  {
-    throw Error(2, where + ": no 3-D cells to render (" +
-        std::to_string(tetrahedralize->GetNumberOfDroppedCells()) +
-        " lower-dimensional cells dropped)");
-  }
-  report << "ptrender: tetrahedralize: " << tets->GetNumberOfCells() << " tetrahedra";
-  if (tetrahedralize->GetNumberOfDroppedCells() > 0)
-  {
-    report << " (" << tetrahedralize->GetNumberOfDroppedCells()
-           << " lower-dimensional cells dropped)";
-  }
-  report << " [" << Fixed(tetTime) << " s]" << std::endl;
-
-  // --- scene
-  double bounds[6];
-  tets->GetBounds(bounds);
-  vtkNew<vtkVolumeProperty> property;
-  if (!opt.TF.empty())
-  {
-    ptrender::ApplyTransferFunction(tf, property);
-  }
-  else if (builtin)
-  {
-    vtkPTBuiltInScene::ConfigureProperty(property);
-    double background[3];
-    vtkPTBuiltInScene::GetBackground(background);
-    tf = ptrender::TransferFunctionFromProperty(property, background);
-  }
-  else
-  {
-    tf = ptrender::DefaultTransferFunction(range[0], range[1], Diagonal(bounds) / 20);
-    ptrender::ApplyTransferFunction(tf, property);
-  }
-  if (!opt.OpacityModel.empty())
-  {
-    tf.OpacityModel = opt.OpacityModel;
-  }
-
-  vtkNew<vtkPTVolumeMapper> mapper;
-  diagnostics.Observe(mapper);
-  mapper->SetInputConnection(tetrahedralize->GetOutputPort());
-  mapper->SetMethod(opt.Method);
-  mapper->SetOrdering(opt.Ordering);
-  mapper->SetIntegrationForm(opt.Integration);
-  mapper->SetOpacityModel(
-    ptrender::OpacityModelFromName(tf.OpacityModel.empty() ? "vtk" : tf.OpacityModel));
-  mapper->SynchronizeTimingOn();
-  if (!scalars.Name.empty())
-  {
-    scalars.CellData ? mapper->SetScalarModeToUseCellFieldData()
-                     : mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectScalarArray(scalars.Name.c_str());
-  }
-  else if (scalars.ActiveScalars)
-  {
-    scalars.CellData ? mapper->SetScalarModeToUseCellData() : mapper->SetScalarModeToUsePointData();
-  }
-  else
-  {
-    scalars.CellData ? mapper->SetScalarModeToUseCellFieldData()
-                     : mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectScalarArray(scalars.ArrayIndex);
-  }
-  mapper->SetCellScalarsToPoints(scalars.CellData);
-  if (components > 1)
-  {
-    if (opt.Component < 0)
-    {
-      mapper->SetVectorMode(vtkPTVolumeMapper::MAGNITUDE);
-    }
-    else
-    {
-      mapper->SetVectorMode(vtkPTVolumeMapper::COMPONENT);
-      mapper->SetVectorComponent(opt.Component);
-    }
-  }
-
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  diagnostics.Observe(window);
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(opt.Size[0], opt.Size[1]);
-  window->AddRenderer(renderer);
-  window->SetWindowName("ptrender");
-  vtkSmartPointer<vtkImageData> grid; // --background-grid: the background, pixel by pixel
-  if (opt.BackgroundGrid)
-  {
-    grid = GridImage(opt.Size[0], opt.Size[1], 32);
-    renderer->SetBackground(0, 0, 0);
-    renderer->SetBackgroundTexture(BackgroundTexture(grid));
-    renderer->TexturedBackgroundOn();
-  }
-  else
-  {
-    renderer->SetBackground(tf.Background.data());
-  }
-
-  vtkCamera* camera = renderer->GetActiveCamera();
-  if (!opt.Camera.empty())
-  {
-    ptrender::ApplyCamera(sceneCamera, camera);
-    if (!sceneCamera.HasClippingRange)
-    {
-      renderer->ResetCameraClippingRange();
-    }
-  }
-  else if (builtin)
-  {
-    vtkPTBuiltInScene::ConfigureCamera(camera, bounds);
-  }
-  else
-  {
-    OrbitCamera(renderer, 30, 20);
-  }
-  // The built-in camera and a camera.json with clipping_range keep theirs.
-  const bool resetClipping = opt.Camera.empty() ? !builtin : !sceneCamera.HasClippingRange;
-  if (!opt.SaveTF.empty())
-  {
-    ptrender::WriteTextFile(opt.SaveTF, ptrender::ToJSON(tf));
-  }
-  if (!opt.SaveCamera.empty())
-  {
-    ptrender::WriteTextFile(opt.SaveCamera, ptrender::ToJSON(ptrender::CameraFromVTK(camera)));
-  }
+  ptrender::View view(opt, files, mesh, diagnostics);
+  view.Save(opt);
 
   if (opt.Reference)
   {
-    const ReferenceScene scene = { data, tets, &scalars, where, property, mapper->GetOpacityModel(),
-      tf.Background.data(), renderer, camera, resetClipping };
+    const ReferenceScene scene = { mesh.Data, mesh.Tetrahedra(), &mesh.Scalars, mesh.Where,
+      view.Property, view.Mapper->GetOpacityModel(), view.TF.Background.data(), view.Renderer,
+      view.Camera, view.ResetClipping };
     return RunReference(opt, scene, diagnostics, report);
   }
+  vtkPTVolumeMapper* mapper = view.Mapper;
+  vtkRenderWindow* window = view.Window;
+  vtkRenderer* renderer = view.Renderer;
+  vtkCamera* camera = view.Camera;
+  const ptrender::TransferFunction& tf = view.TF;
+  vtkImageData* grid = view.Grid;
+  const bool resetClipping = view.ResetClipping;
+  auto start = Clock::now();
 
   // --- first frame
   // Without a display vtkXOpenGLRenderWindow aborts the process.

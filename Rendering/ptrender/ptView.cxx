@@ -1,0 +1,204 @@
+// What ptrender renders with: transfer function, mapper, window, camera (see ptView.h).
+
+#include "ptView.h"
+
+#include "ptDiagnostics.h"
+#include "ptImageOutput.h"
+#include "ptMesh.h"
+#include "ptOptions.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPTBuiltInScene.h"
+#include "vtkPTTetrahedralize.h"
+#include "vtkPTVolumeMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTexture.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+
+namespace ptrender
+{
+namespace
+{
+double Diagonal(const double bounds[6])
+{
+  return std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+}
+
+/// The default orientation turned by azimuth and elevation, then ResetCamera on the props.
+void OrbitCamera(vtkRenderer* renderer, double azimuth, double elevation)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(0, 0, 1);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  camera->ParallelProjectionOff();
+  camera->Azimuth(azimuth);
+  camera->Elevation(elevation);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera();
+}
+
+/// An image (GridImage) as the renderer's background texture.
+vtkSmartPointer<vtkTexture> BackgroundTexture(vtkImageData* image)
+{
+  auto texture = vtkSmartPointer<vtkTexture>::New();
+  texture->SetInputData(image);
+  texture->InterpolateOff();
+  texture->MipmapOff();
+  texture->RepeatOff();
+  texture->EdgeClampOn();
+  return texture;
+}
+
+/// The mapper renders the chosen array, component or magnitude.
+void SelectScalars(vtkPTVolumeMapper* mapper, const ScalarChoice& scalars, int component)
+{
+  if (!scalars.Name.empty())
+  {
+    scalars.CellData ? mapper->SetScalarModeToUseCellFieldData()
+                     : mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectScalarArray(scalars.Name.c_str());
+  }
+  else if (scalars.ActiveScalars)
+  {
+    scalars.CellData ? mapper->SetScalarModeToUseCellData() : mapper->SetScalarModeToUsePointData();
+  }
+  else
+  {
+    scalars.CellData ? mapper->SetScalarModeToUseCellFieldData()
+                     : mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectScalarArray(scalars.ArrayIndex);
+  }
+  mapper->SetCellScalarsToPoints(scalars.CellData);
+  if (scalars.Array->GetNumberOfComponents() > 1)
+  {
+    if (component < 0)
+    {
+      mapper->SetVectorMode(vtkPTVolumeMapper::MAGNITUDE);
+    }
+    else
+    {
+      mapper->SetVectorMode(vtkPTVolumeMapper::COMPONENT);
+      mapper->SetVectorComponent(component);
+    }
+  }
+}
+} // namespace
+
+SceneFiles ReadSceneFiles(const Options& opt)
+{
+  SceneFiles files;
+  if (!opt.TF.empty())
+  {
+    files.TF = ReadTransferFunction(opt.TF);
+  }
+  if (!opt.Camera.empty())
+  {
+    files.Camera = ReadCamera(opt.Camera);
+  }
+  return files;
+}
+
+View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagnostics& diagnostics)
+  : TF(files.TF)
+{
+  double bounds[6];
+  mesh.Tetrahedra()->GetBounds(bounds);
+  if (!opt.TF.empty())
+  {
+    ApplyTransferFunction(this->TF, this->Property);
+  }
+  else if (mesh.BuiltIn)
+  {
+    vtkPTBuiltInScene::ConfigureProperty(this->Property);
+    double background[3];
+    vtkPTBuiltInScene::GetBackground(background);
+    this->TF = TransferFunctionFromProperty(this->Property, background);
+  }
+  else
+  {
+    this->TF = DefaultTransferFunction(mesh.Range[0], mesh.Range[1], Diagonal(bounds) / 20);
+    ApplyTransferFunction(this->TF, this->Property);
+  }
+  if (!opt.OpacityModel.empty())
+  {
+    this->TF.OpacityModel = opt.OpacityModel;
+  }
+
+  vtkPTVolumeMapper* mapper = this->Mapper;
+  diagnostics.Observe(mapper);
+  mapper->SetInputConnection(mesh.Tetrahedralizer->GetOutputPort());
+  mapper->SetMethod(opt.Method);
+  mapper->SetOrdering(opt.Ordering);
+  mapper->SetIntegrationForm(opt.Integration);
+  mapper->SetOpacityModel(
+    OpacityModelFromName(this->TF.OpacityModel.empty() ? "vtk" : this->TF.OpacityModel));
+  mapper->SynchronizeTimingOn();
+  SelectScalars(mapper, mesh.Scalars, opt.Component);
+  this->Volume->SetMapper(mapper);
+  this->Volume->SetProperty(this->Property);
+
+  this->Renderer->AddVolume(this->Volume);
+  diagnostics.Observe(this->Window);
+  this->Window->SetOffScreenRendering(1);
+  this->Window->SetMultiSamples(0);
+  this->Window->SetSize(opt.Size[0], opt.Size[1]);
+  this->Window->AddRenderer(this->Renderer);
+  this->Window->SetWindowName("ptrender");
+  if (opt.BackgroundGrid)
+  {
+    this->Grid = GridImage(opt.Size[0], opt.Size[1], 32);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Renderer->SetBackgroundTexture(BackgroundTexture(this->Grid));
+    this->Renderer->TexturedBackgroundOn();
+  }
+  else
+  {
+    this->Renderer->SetBackground(this->TF.Background.data());
+  }
+
+  this->Camera = this->Renderer->GetActiveCamera();
+  if (!opt.Camera.empty())
+  {
+    ApplyCamera(files.Camera, this->Camera);
+    if (!files.Camera.HasClippingRange)
+    {
+      this->Renderer->ResetCameraClippingRange();
+    }
+  }
+  else if (mesh.BuiltIn)
+  {
+    vtkPTBuiltInScene::ConfigureCamera(this->Camera, bounds);
+  }
+  else
+  {
+    OrbitCamera(this->Renderer, 30, 20);
+  }
+  this->ResetClipping = opt.Camera.empty() ? !mesh.BuiltIn : !files.Camera.HasClippingRange;
+}
+
+View::~View() = default;
+
+void View::Save(const Options& opt) const
+{
+  if (!opt.SaveTF.empty())
+  {
+    WriteTextFile(opt.SaveTF, ToJSON(this->TF));
+  }
+  if (!opt.SaveCamera.empty())
+  {
+    WriteTextFile(opt.SaveCamera, ToJSON(CameraFromVTK(this->Camera)));
+  }
+}
+
+} // namespace ptrender
