@@ -1,4 +1,6 @@
 # ptrender: the command-line renderer (see `ptrender --help`).
+# ptrender.cxx is main and the run's stages; each stage is in its own pair
+# (see the comment at the top of ptrender.cxx).
 add_executable(ptrender
   ptrender.cxx
   ptDiagnostics.cxx
@@ -9,12 +11,18 @@ add_executable(ptrender
   ptImageOutput.h
   ptInput.cxx
   ptInput.h
+  ptMapperMethod.cxx
+  ptMapperMethod.h
   ptMesh.cxx
   ptMesh.h
+  ptMethod.cxx
+  ptMethod.h
   ptOptions.cxx
   ptOptions.h
   ptProgressBar.cxx
   ptProgressBar.h
+  ptReferenceMethod.cxx
+  ptReferenceMethod.h
   ptScene.cxx
   ptScene.h
   ptTiming.cxx

@@ -1,0 +1,178 @@
+// ptrender's Method through vtkPTVolumeMapper (see ptMapperMethod.h).
+
+#include "ptMapperMethod.h"
+
+#include "ptDiagnostics.h"
+#include "ptImageOutput.h"
+#include "ptOptions.h"
+#include "ptProgressBar.h"
+#include "ptScene.h" // For ptrender::Error
+#include "ptTiming.h"
+#include "ptView.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPTMPVOSort.h"
+#include "vtkPTVolumeMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkWindowToImageFilter.h"
+
+// clang-format off
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
+// clang-format on
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace ptrender
+{
+namespace
+{
+class MapperMethod : public Method
+{
+public:
+  MapperMethod(const Options& options, View& view, Diagnostics& diagnostics);
+  std::string Name() const override { return "mapper"; }
+  bool RenderFirstFrame() override;
+  void ReportFirstFrame(std::ostream& report, double wallSeconds) const override;
+  vtkSmartPointer<vtkImageData> FirstFrameRGB() override;
+  std::vector<float> FirstFrameRGBA() override;
+  std::string RGBAConvention() const override
+  {
+    return "float over the background, A = the volume's opacity";
+  }
+  bool RenderFrame() override;
+  std::string FramesLine(int frames) const override;
+
+private:
+  const Options& Opt;
+  View& Scene;
+  Diagnostics& Diagnostic;
+  vtkPTVolumeMapper* Mapper;
+  // per frame, for the --frames line
+  std::vector<double> Sort, Decompose, Draw, Total, Triangles;
+};
+
+MapperMethod::MapperMethod(const Options& options, View& view, Diagnostics& diagnostics)
+  : Opt(options)
+  , Scene(view)
+  , Diagnostic(diagnostics)
+  , Mapper(view.Mapper)
+{
+  // Without a display vtkXOpenGLRenderWindow aborts the process.
+  vtkRenderWindow* window = view.Window;
+  if (std::strstr(window->GetClassName(), "XOpenGL"))
+  {
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display)
+    {
+      throw Error(1, "no X display for " + std::string(window->GetClassName()) +
+          ": set DISPLAY or run under xvfb-run");
+    }
+  }
+  // --raw: the volume's float image, read back from the mapper's buffer in
+  // the first frame only (the window has 8 bits per channel).
+  this->Mapper->SetCaptureVolumeImage(!options.Raw.empty());
+}
+
+bool MapperMethod::RenderFirstFrame()
+{
+  // The first frame builds the MPVO sort's face adjacency (most of its
+  // time on a large mesh).
+  ProgressBar bar("ordering (MPVO face adjacency)");
+  bar.Observe(this->Mapper->GetMPVOSort());
+  this->Scene.Window->Render();
+  this->Scene.Window->WaitForCompletion();
+  return true;
+}
+
+void MapperMethod::ReportFirstFrame(std::ostream& report, double wallSeconds) const
+{
+  vtkPTVolumeMapper* mapper = this->Mapper;
+  report << "ptrender: first frame " << this->Opt.Size[0] << "x" << this->Opt.Size[1] << ", "
+         << vtkPTVolumeMapper::GetMethodName(mapper->GetMethod()) << ": " << Fixed(wallSeconds)
+         << " s wall (mapper: sort " << Fixed(mapper->GetLastSortTime()) << " s, classify+decompose "
+         << Fixed(mapper->GetLastDecomposeTime()) << " s, draw "
+         << Fixed(mapper->GetLastDrawTime()) << " s, total " << Fixed(mapper->GetLastRenderTime())
+         << " s; " << mapper->GetNumberOfTetrahedra() << " tetrahedra, "
+         << mapper->GetNumberOfTrianglesDrawn() << " triangles";
+  if (mapper->GetNumberOfCellsBehindEye() > 0)
+  {
+    report << ", " << mapper->GetNumberOfCellsBehindEye() << " cells skipped behind the eye";
+  }
+  report << ")" << std::endl;
+}
+
+vtkSmartPointer<vtkImageData> MapperMethod::FirstFrameRGB()
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(this->Scene.Window);
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->SetInputBufferTypeToRGB();
+  grab->Update();
+  return grab->GetOutput();
+}
+
+std::vector<float> MapperMethod::FirstFrameRGBA()
+{
+  vtkImageData* volumeImage = this->Mapper->GetLastVolumeImage();
+  const int* dims = volumeImage->GetDimensions();
+  if (dims[0] != this->Opt.Size[0] || dims[1] != this->Opt.Size[1] ||
+    !volumeImage->GetScalarPointer())
+  {
+    this->Diagnostic.Check(1, this->Opt.Raw + ": ");
+    throw Error(1, this->Opt.Raw + ": the mapper captured no float image of the volume");
+  }
+  std::vector<float> pixels =
+    CompositeOverBackground(volumeImage, this->Scene.TF.Background.data(), this->Scene.Grid);
+  this->Mapper->CaptureVolumeImageOff(); // --frames times the mapper without the readback
+  return pixels;
+}
+
+bool MapperMethod::RenderFrame()
+{
+  const auto start = Clock::now();
+  this->Scene.Window->Render();
+  this->Scene.Window->WaitForCompletion();
+  this->Total.push_back(Seconds(start));
+  this->Sort.push_back(this->Mapper->GetLastSortTime());
+  this->Decompose.push_back(this->Mapper->GetLastDecomposeTime());
+  this->Draw.push_back(this->Mapper->GetLastDrawTime());
+  this->Triangles.push_back(static_cast<double>(this->Mapper->GetNumberOfTrianglesDrawn()));
+  return true;
+}
+
+std::string MapperMethod::FramesLine(int frames) const
+{
+  vtkPTVolumeMapper* mapper = this->Mapper;
+  nlohmann::ordered_json line;
+  line["frames"] = frames;
+  line["tetrahedra"] = mapper->GetNumberOfTetrahedra();
+  line["triangles"] = static_cast<long long>(std::llround(Median(this->Triangles)));
+  line["median_s"] = { { "sort", Median(this->Sort) },
+    { "classify_decompose", Median(this->Decompose) }, { "draw", Median(this->Draw) },
+    { "total", Median(this->Total) } };
+  line["method"] = vtkPTVolumeMapper::GetMethodName(mapper->GetMethod());
+  line["ordering"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetOrdering());
+  line["ordering_used"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetLastOrderingUsed());
+  // Cells that could not change the image, from the last frame.
+  line["cells_not_drawn"] = { { "transparent", mapper->GetNumberOfTransparentCells() },
+    { "outside_view", mapper->GetNumberOfCellsOutsideView() },
+    { "behind_eye", mapper->GetNumberOfCellsBehindEye() },
+    { "degenerate", mapper->GetNumberOfDegenerateCells() } };
+  line["cells_in_cycles"] = mapper->GetLastNumberOfCellsInCycles();
+  line["size"] = { this->Opt.Size[0], this->Opt.Size[1] };
+  return line.dump();
+}
+} // namespace
+
+std::unique_ptr<Method> NewMapperMethod(
+  const Options& options, View& view, Diagnostics& diagnostics)
+{
+  return std::unique_ptr<Method>(new MapperMethod(options, view, diagnostics));
+}
+
+} // namespace ptrender

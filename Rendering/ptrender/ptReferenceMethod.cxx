@@ -1,0 +1,217 @@
+// ptrender's Method through vtkPTReferenceRenderer (see ptReferenceMethod.h).
+
+#include "ptReferenceMethod.h"
+
+#include "ptDiagnostics.h"
+#include "ptImageOutput.h"
+#include "ptMesh.h"
+#include "ptOptions.h"
+#include "ptProgressBar.h"
+#include "ptScene.h" // For ptrender::Error
+#include "ptTiming.h"
+#include "ptView.h"
+
+#include "vtkCellData.h"
+#include "vtkCellDataToPointData.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPTReferenceRenderer.h"
+#include "vtkPTVolumeMapper.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+// clang-format off
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
+// clang-format on
+
+#include <algorithm>
+#include <cmath>
+
+namespace ptrender
+{
+namespace
+{
+/**
+ * The mesh the reference renders: the tetrahedra with one point array,
+ * "ptrender_scalars", holding exactly what the mapper interpolates (the
+ * component or the magnitude; cell data averaged to the points of the input
+ * first, as the mapper's CellScalarsToPoints does).
+ */
+vtkSmartPointer<vtkUnstructuredGrid> ReferenceMesh(const Mesh& input, int component)
+{
+  const ScalarChoice& scalars = input.Scalars;
+  vtkDataArray* values = scalars.Array;
+  vtkSmartPointer<vtkDataSet> averaged;
+  if (scalars.CellData)
+  {
+    averaged = vtk::TakeSmartPointer(input.Data->NewInstance());
+    averaged->ShallowCopy(input.Data);
+    averaged->GetPointData()->Initialize();
+    averaged->GetCellData()->Initialize();
+    averaged->GetCellData()->AddArray(values);
+    vtkNew<vtkCellDataToPointData> toPoints;
+    toPoints->SetInputData(averaged);
+    toPoints->Update();
+    averaged = toPoints->GetOutput();
+    values = averaged->GetPointData()->GetArray(values->GetName());
+    if (!values)
+    {
+      throw Error(1, input.Where + ": averaging the cell array to the points failed");
+    }
+  }
+  vtkUnstructuredGrid* tets = input.Tetrahedra();
+  const vtkIdType numPoints = tets->GetNumberOfPoints();
+  if (values->GetNumberOfTuples() != numPoints)
+  {
+    throw Error(1, input.Where + ": the tetrahedralized mesh has " + std::to_string(numPoints) +
+        " points, the scalars " + std::to_string(values->GetNumberOfTuples()));
+  }
+  vtkNew<vtkDoubleArray> out;
+  out->SetName("ptrender_scalars");
+  out->SetNumberOfTuples(numPoints);
+  const int components = values->GetNumberOfComponents();
+  const bool magnitude = component < 0 && components > 1;
+  const int k = std::max(0, std::min(component, components - 1));
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    if (magnitude)
+    {
+      double sum = 0;
+      for (int c = 0; c < components; ++c)
+      {
+        const double v = values->GetComponent(i, c);
+        sum += v * v;
+      }
+      out->SetValue(i, std::sqrt(sum));
+    }
+    else
+    {
+      out->SetValue(i, values->GetComponent(i, k));
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  mesh->CopyStructure(tets);
+  mesh->GetPointData()->AddArray(out);
+  return mesh;
+}
+
+class ReferenceMethod : public Method
+{
+public:
+  ReferenceMethod(const Options& options, const Mesh& mesh, View& view, Diagnostics& diagnostics);
+  std::string Name() const override { return "reference renderer"; }
+  bool RenderFirstFrame() override;
+  void ReportFirstFrame(std::ostream& report, double wallSeconds) const override;
+  vtkSmartPointer<vtkImageData> FirstFrameRGB() override;
+  std::vector<float> FirstFrameRGBA() override;
+  std::string RGBAConvention() const override { return "A = 1 - T"; }
+  bool RenderFrame() override;
+  std::string FramesLine(int frames) const override;
+
+private:
+  bool Render();
+
+  const Options& Opt;
+  const Mesh& Input;
+  View& Scene;
+  Diagnostics& Diagnostic;
+  vtkNew<vtkPTReferenceRenderer> Reference;
+  ProgressBar Bar{ "reference render" };
+  // per frame, for the --frames line
+  std::vector<double> Total, Segments;
+};
+
+ReferenceMethod::ReferenceMethod(
+  const Options& options, const Mesh& mesh, View& view, Diagnostics& diagnostics)
+  : Opt(options)
+  , Input(mesh)
+  , Scene(view)
+  , Diagnostic(diagnostics)
+{
+}
+
+bool ReferenceMethod::RenderFirstFrame()
+{
+  vtkPTReferenceRenderer* reference = this->Reference;
+  reference->SetInputData(ReferenceMesh(this->Input, this->Opt.Component));
+  this->Diagnostic.Observe(reference);
+  reference->SetScalarArrayName("ptrender_scalars");
+  reference->SetVolumeProperty(this->Scene.Property);
+  reference->SetOpacityModel(this->Scene.Mapper->GetOpacityModel());
+  reference->SetCamera(this->Scene.Camera);
+  reference->SetSize(this->Opt.Size[0], this->Opt.Size[1]);
+  const double* background = this->Scene.TF.Background.data();
+  reference->SetBackground(background[0], background[1], background[2]);
+  if (this->Scene.Grid)
+  {
+    // The grid behind the volume, pixel by pixel, as the mapper sees it.
+    reference->SetOpaqueLayer(this->Scene.Grid, nullptr);
+  }
+  this->Bar.Observe(reference);
+  return this->Render();
+}
+
+bool ReferenceMethod::Render()
+{
+  const bool rendered = this->Reference->Render() != 0;
+  this->Bar.Finish();
+  return rendered;
+}
+
+void ReferenceMethod::ReportFirstFrame(std::ostream& report, double wallSeconds) const
+{
+  vtkPTReferenceRenderer* reference = this->Reference;
+  report << "ptrender: first frame " << this->Opt.Size[0] << "x" << this->Opt.Size[1]
+         << ", reference: " << Fixed(wallSeconds) << " s wall (reference: render "
+         << Fixed(reference->GetLastRenderTime()) << " s with "
+         << reference->GetNumberOfThreadsUsed() << " thread(s); "
+         << this->Input.Tetrahedra()->GetNumberOfCells() << " tetrahedra, "
+         << reference->GetNumberOfSegments() << " ray segments, "
+         << reference->GetNumberOfPieces() << " integrated pieces)" << std::endl;
+}
+
+vtkSmartPointer<vtkImageData> ReferenceMethod::FirstFrameRGB()
+{
+  return RGBImage(this->Reference->GetImage(), this->Opt.Size[0], this->Opt.Size[1]);
+}
+
+std::vector<float> ReferenceMethod::FirstFrameRGBA()
+{
+  const float* src = this->Reference->GetImage()->GetPointer(0); // row 0 at the top
+  return std::vector<float>(src, src + static_cast<size_t>(this->Opt.Size[0]) * this->Opt.Size[1] * 4);
+}
+
+bool ReferenceMethod::RenderFrame()
+{
+  const bool rendered = this->Render();
+  this->Total.push_back(this->Reference->GetLastRenderTime());
+  this->Segments.push_back(static_cast<double>(this->Reference->GetNumberOfSegments()));
+  return rendered;
+}
+
+std::string ReferenceMethod::FramesLine(int frames) const
+{
+  nlohmann::ordered_json line;
+  line["frames"] = frames;
+  line["tetrahedra"] = this->Input.Tetrahedra()->GetNumberOfCells();
+  line["triangles"] = 0;
+  line["segments"] = static_cast<long long>(std::llround(Median(this->Segments)));
+  line["median_s"] = { { "sort", 0.0 }, { "classify_decompose", 0.0 }, { "draw", 0.0 },
+    { "total", Median(this->Total) } };
+  line["method"] = "reference";
+  line["size"] = { this->Opt.Size[0], this->Opt.Size[1] };
+  return line.dump();
+}
+} // namespace
+
+std::unique_ptr<Method> NewReferenceMethod(
+  const Options& options, const Mesh& mesh, View& view, Diagnostics& diagnostics)
+{
+  return std::unique_ptr<Method>(new ReferenceMethod(options, mesh, view, diagnostics));
+}
+
+} // namespace ptrender
