@@ -1,6 +1,6 @@
 # ptrender: the command-line renderer (see `ptrender --help`).
-# ptrender.cxx is main and the run's stages; each stage is in its own pair
-# (see the comment at the top of ptrender.cxx).
+# ptrender.cxx holds main and Run, which calls the stages; each stage has its
+# own .h/.cxx pair (the comment at the top of ptrender.cxx says which).
 add_executable(ptrender
   ptrender.cxx
   ptDiagnostics.cxx

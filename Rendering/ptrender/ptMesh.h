@@ -5,8 +5,8 @@
  *
  * These are the first two stages of a run. Reading fails with status 2 for
  * what the user gave (the reader's own error, an unknown array, a component
- * that does not exist, no 3-D cells) and 1 for the built-in scene;
- * tetrahedralizing fails with 1.
+ * that does not exist) and 1 for the built-in scene; tetrahedralizing with 2
+ * when there are no 3-D cells and 1 for a VTK error.
  */
 #ifndef ptMesh_h
 #define ptMesh_h
