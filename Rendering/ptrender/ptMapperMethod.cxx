@@ -33,7 +33,8 @@ namespace
 class MapperMethod : public Method
 {
 public:
-  MapperMethod(const Options& options, View& view, Diagnostics& diagnostics);
+  MapperMethod(const ptrender::Options& options, ptrender::View& view,
+    ptrender::Diagnostics& diagnostics);
   std::string Name() const override { return "mapper"; }
   bool RenderFirstFrame() override;
   void ReportFirstFrame(std::ostream& report, double wallSeconds) const override;
@@ -47,18 +48,19 @@ public:
   std::string FramesLine(int frames) const override;
 
 private:
-  const Options& Opt;
-  View& Scene;
-  Diagnostics& Diagnostic;
+  const ptrender::Options& Options;
+  ptrender::View& View;
+  ptrender::Diagnostics& Diagnostics;
   vtkPTVolumeMapper* Mapper;
   // per frame, for the --frames line
   std::vector<double> Sort, Decompose, Draw, Total, Triangles;
 };
 
-MapperMethod::MapperMethod(const Options& options, View& view, Diagnostics& diagnostics)
-  : Opt(options)
-  , Scene(view)
-  , Diagnostic(diagnostics)
+MapperMethod::MapperMethod(
+  const ptrender::Options& options, ptrender::View& view, ptrender::Diagnostics& diagnostics)
+  : Options(options)
+  , View(view)
+  , Diagnostics(diagnostics)
   , Mapper(view.Mapper)
 {
   // Without a display vtkXOpenGLRenderWindow aborts the process.
@@ -83,15 +85,15 @@ bool MapperMethod::RenderFirstFrame()
   // time on a large mesh).
   ProgressBar bar("ordering (MPVO face adjacency)");
   bar.Observe(this->Mapper->GetMPVOSort());
-  this->Scene.Window->Render();
-  this->Scene.Window->WaitForCompletion();
+  this->View.Window->Render();
+  this->View.Window->WaitForCompletion();
   return true;
 }
 
 void MapperMethod::ReportFirstFrame(std::ostream& report, double wallSeconds) const
 {
   vtkPTVolumeMapper* mapper = this->Mapper;
-  report << "ptrender: first frame " << this->Opt.Size[0] << "x" << this->Opt.Size[1] << ", "
+  report << "ptrender: first frame " << this->Options.Size[0] << "x" << this->Options.Size[1] << ", "
          << vtkPTVolumeMapper::GetMethodName(mapper->GetMethod()) << ": " << Fixed(wallSeconds)
          << " s wall (mapper: sort " << Fixed(mapper->GetLastSortTime()) << " s, classify+decompose "
          << Fixed(mapper->GetLastDecomposeTime()) << " s, draw "
@@ -108,7 +110,7 @@ void MapperMethod::ReportFirstFrame(std::ostream& report, double wallSeconds) co
 vtkSmartPointer<vtkImageData> MapperMethod::FirstFrameRGB()
 {
   vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(this->Scene.Window);
+  grab->SetInput(this->View.Window);
   grab->ReadFrontBufferOff();
   grab->ShouldRerenderOff();
   grab->SetInputBufferTypeToRGB();
@@ -120,14 +122,14 @@ std::vector<float> MapperMethod::FirstFrameRGBA()
 {
   vtkImageData* volumeImage = this->Mapper->GetLastVolumeImage();
   const int* dims = volumeImage->GetDimensions();
-  if (dims[0] != this->Opt.Size[0] || dims[1] != this->Opt.Size[1] ||
+  if (dims[0] != this->Options.Size[0] || dims[1] != this->Options.Size[1] ||
     !volumeImage->GetScalarPointer())
   {
-    this->Diagnostic.Check(1, this->Opt.Raw + ": ");
-    throw Error(1, this->Opt.Raw + ": the mapper captured no float image of the volume");
+    this->Diagnostics.Check(1, this->Options.Raw + ": ");
+    throw Error(1, this->Options.Raw + ": the mapper captured no float image of the volume");
   }
   std::vector<float> pixels =
-    CompositeOverBackground(volumeImage, this->Scene.TF.Background.data(), this->Scene.Grid);
+    CompositeOverBackground(volumeImage, this->View.TF.Background.data(), this->View.Grid);
   this->Mapper->CaptureVolumeImageOff(); // --frames times the mapper without the readback
   return pixels;
 }
@@ -135,8 +137,8 @@ std::vector<float> MapperMethod::FirstFrameRGBA()
 bool MapperMethod::RenderFrame()
 {
   const auto start = Clock::now();
-  this->Scene.Window->Render();
-  this->Scene.Window->WaitForCompletion();
+  this->View.Window->Render();
+  this->View.Window->WaitForCompletion();
   this->Total.push_back(Seconds(start));
   this->Sort.push_back(this->Mapper->GetLastSortTime());
   this->Decompose.push_back(this->Mapper->GetLastDecomposeTime());
@@ -164,7 +166,7 @@ std::string MapperMethod::FramesLine(int frames) const
     { "behind_eye", mapper->GetNumberOfCellsBehindEye() },
     { "degenerate", mapper->GetNumberOfDegenerateCells() } };
   line["cells_in_cycles"] = mapper->GetLastNumberOfCellsInCycles();
-  line["size"] = { this->Opt.Size[0], this->Opt.Size[1] };
+  line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
 }
 } // namespace

@@ -102,7 +102,8 @@ vtkSmartPointer<vtkUnstructuredGrid> ReferenceMesh(const Mesh& input, int compon
 class ReferenceMethod : public Method
 {
 public:
-  ReferenceMethod(const Options& options, const Mesh& mesh, View& view, Diagnostics& diagnostics);
+  ReferenceMethod(const ptrender::Options& options, const ptrender::Mesh& mesh,
+    ptrender::View& view, ptrender::Diagnostics& diagnostics);
   std::string Name() const override { return "reference renderer"; }
   bool RenderFirstFrame() override;
   void ReportFirstFrame(std::ostream& report, double wallSeconds) const override;
@@ -115,41 +116,41 @@ public:
 private:
   bool Render();
 
-  const Options& Opt;
-  const Mesh& Input;
-  View& Scene;
-  Diagnostics& Diagnostic;
+  const ptrender::Options& Options;
+  const ptrender::Mesh& Mesh;
+  ptrender::View& View;
+  ptrender::Diagnostics& Diagnostics;
   vtkNew<vtkPTReferenceRenderer> Reference;
   ProgressBar Bar{ "reference render" };
   // per frame, for the --frames line
   std::vector<double> Total, Segments;
 };
 
-ReferenceMethod::ReferenceMethod(
-  const Options& options, const Mesh& mesh, View& view, Diagnostics& diagnostics)
-  : Opt(options)
-  , Input(mesh)
-  , Scene(view)
-  , Diagnostic(diagnostics)
+ReferenceMethod::ReferenceMethod(const ptrender::Options& options, const ptrender::Mesh& mesh,
+  ptrender::View& view, ptrender::Diagnostics& diagnostics)
+  : Options(options)
+  , Mesh(mesh)
+  , View(view)
+  , Diagnostics(diagnostics)
 {
 }
 
 bool ReferenceMethod::RenderFirstFrame()
 {
   vtkPTReferenceRenderer* reference = this->Reference;
-  reference->SetInputData(ReferenceMesh(this->Input, this->Opt.Component));
-  this->Diagnostic.Observe(reference);
+  reference->SetInputData(ReferenceMesh(this->Mesh, this->Options.Component));
+  this->Diagnostics.Observe(reference);
   reference->SetScalarArrayName("ptrender_scalars");
-  reference->SetVolumeProperty(this->Scene.Property);
-  reference->SetOpacityModel(this->Scene.Mapper->GetOpacityModel());
-  reference->SetCamera(this->Scene.Camera);
-  reference->SetSize(this->Opt.Size[0], this->Opt.Size[1]);
-  const double* background = this->Scene.TF.Background.data();
+  reference->SetVolumeProperty(this->View.Property);
+  reference->SetOpacityModel(this->View.Mapper->GetOpacityModel());
+  reference->SetCamera(this->View.Camera);
+  reference->SetSize(this->Options.Size[0], this->Options.Size[1]);
+  const double* background = this->View.TF.Background.data();
   reference->SetBackground(background[0], background[1], background[2]);
-  if (this->Scene.Grid)
+  if (this->View.Grid)
   {
     // The grid behind the volume, pixel by pixel, as the mapper sees it.
-    reference->SetOpaqueLayer(this->Scene.Grid, nullptr);
+    reference->SetOpaqueLayer(this->View.Grid, nullptr);
   }
   this->Bar.Observe(reference);
   return this->Render();
@@ -165,24 +166,24 @@ bool ReferenceMethod::Render()
 void ReferenceMethod::ReportFirstFrame(std::ostream& report, double wallSeconds) const
 {
   vtkPTReferenceRenderer* reference = this->Reference;
-  report << "ptrender: first frame " << this->Opt.Size[0] << "x" << this->Opt.Size[1]
+  report << "ptrender: first frame " << this->Options.Size[0] << "x" << this->Options.Size[1]
          << ", reference: " << Fixed(wallSeconds) << " s wall (reference: render "
          << Fixed(reference->GetLastRenderTime()) << " s with "
          << reference->GetNumberOfThreadsUsed() << " thread(s); "
-         << this->Input.Tetrahedra()->GetNumberOfCells() << " tetrahedra, "
+         << this->Mesh.Tetrahedra()->GetNumberOfCells() << " tetrahedra, "
          << reference->GetNumberOfSegments() << " ray segments, "
          << reference->GetNumberOfPieces() << " integrated pieces)" << std::endl;
 }
 
 vtkSmartPointer<vtkImageData> ReferenceMethod::FirstFrameRGB()
 {
-  return RGBImage(this->Reference->GetImage(), this->Opt.Size[0], this->Opt.Size[1]);
+  return RGBImage(this->Reference->GetImage(), this->Options.Size[0], this->Options.Size[1]);
 }
 
 std::vector<float> ReferenceMethod::FirstFrameRGBA()
 {
   const float* src = this->Reference->GetImage()->GetPointer(0); // row 0 at the top
-  return std::vector<float>(src, src + static_cast<size_t>(this->Opt.Size[0]) * this->Opt.Size[1] * 4);
+  return std::vector<float>(src, src + static_cast<size_t>(this->Options.Size[0]) * this->Options.Size[1] * 4);
 }
 
 bool ReferenceMethod::RenderFrame()
@@ -197,13 +198,13 @@ std::string ReferenceMethod::FramesLine(int frames) const
 {
   nlohmann::ordered_json line;
   line["frames"] = frames;
-  line["tetrahedra"] = this->Input.Tetrahedra()->GetNumberOfCells();
+  line["tetrahedra"] = this->Mesh.Tetrahedra()->GetNumberOfCells();
   line["triangles"] = 0;
   line["segments"] = static_cast<long long>(std::llround(Median(this->Segments)));
   line["median_s"] = { { "sort", 0.0 }, { "classify_decompose", 0.0 }, { "draw", 0.0 },
     { "total", Median(this->Total) } };
   line["method"] = "reference";
-  line["size"] = { this->Opt.Size[0], this->Opt.Size[1] };
+  line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
 }
 } // namespace
