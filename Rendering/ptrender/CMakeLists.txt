@@ -1,16 +1,38 @@
 # ptrender: the command-line renderer (see `ptrender --help`).
+# ptrender.cxx holds main and Run, which calls the stages; each stage has its
+# own .h/.cxx pair (the comment at the top of ptrender.cxx says which).
 add_executable(ptrender
   ptrender.cxx
+  ptDiagnostics.cxx
+  ptDiagnostics.h
+  ptHelp.cxx
+  ptHelp.h
+  ptImageOutput.cxx
+  ptImageOutput.h
   ptInput.cxx
   ptInput.h
+  ptMapperMethod.cxx
+  ptMapperMethod.h
+  ptMesh.cxx
+  ptMesh.h
+  ptMethod.cxx
+  ptMethod.h
+  ptOptions.cxx
+  ptOptions.h
   ptProgressBar.cxx
   ptProgressBar.h
+  ptReferenceMethod.cxx
+  ptReferenceMethod.h
   ptScene.cxx
-  ptScene.h)
+  ptScene.h
+  ptTiming.cxx
+  ptTiming.h
+  ptView.cxx
+  ptView.h)
 target_link_libraries(ptrender PRIVATE PT::Rendering PT::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOImage VTK::IOLegacy VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle
-  VTK::nlohmannjson VTK::vtksys)
+  VTK::cli11 VTK::nlohmannjson VTK::vtksys)
 vtk_module_autoinit(TARGETS ptrender MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::InteractionStyle)
 
