@@ -18,7 +18,7 @@ const char* const Usage =
 const char* const Help = R"(
 Renders a tetrahedral (or any volumetric) data set with the Projected
 Tetrahedra mapper, vtkPTVolumeMapper, offscreen, and writes a PNG; or, with
---method reference, computes the exact image of scene-format.md on the CPU
+--method reference, computes the exact image (README.md) on the CPU
 (vtkPTReferenceRenderer, no OpenGL) for the same scene.
 
 Input
@@ -40,8 +40,8 @@ Input
   --component K|magnitude
                       component of a multi-component array (default 0).
 
-Scene (file formats: scene-format.md). tf.json needs color, opacity (sorted
-by s, values in [0, 1]), unit_distance (> 0) and background; opacity_model is
+Scene (formats: README.md, "Scene files"). tf.json needs color, opacity
+(sorted by s, values in [0, 1]), unit_distance (> 0) and background; opacity_model is
 optional. camera.json needs position, focal_point, view_up, and view_angle
 (perspective) or parallel_scale (parallel_projection: true); parallel_projection
 (default false) and clipping_range are optional. Other keys are ignored.

@@ -28,7 +28,7 @@ vtkSmartPointer<vtkImageData> GridImage(int width, int height, int spacing);
 /**
  * The mapper's volume image (vtkPTVolumeMapper::GetLastVolumeImage:
  * premultiplied RGBA, rows bottom first) composited over the background in
- * float, as the exact image of scene-format.md: RGB = C + (1 - A) *
+ * float, as README.md's exact image has it: RGB = C + (1 - A) *
  * background, where the background is `grid` pixel by pixel when given
  * (8-bit RGB, rows bottom first) and the flat `background` otherwise; A
  * stays the volume's opacity. Rows top first.

@@ -1,5 +1,6 @@
 /**
- * Scene files of /work/shared/scene-format.md (tf.json, camera.json) for
+ * Scene files (README.md, "Scene files and the exact image": tf.json,
+ * camera.json) for
  * ptrender: parsing with strict validation, defaults, application to VTK
  * objects and writing back.
  *

@@ -1,6 +1,6 @@
 // ptrender: command-line renderer for vtkPTVolumeMapper (Shirley & Tuchman 1990).
 // Run `ptrender --help` for the options (ptHelp.h); scene files follow
-// /work/shared/scene-format.md (ptScene.h), inputs are read as in ptInput.h.
+// README.md's "Scene files" (ptScene.h), inputs are read as in ptInput.h.
 //
 // A run is its stages, each in its own file: the command line (ptOptions.h),
 // the mesh read and tetrahedralized (ptMesh.h), the view set up around it
