@@ -247,9 +247,7 @@ vtkSmartPointer<vtkDataSet> AverageCellScalarsToPoints(vtkDataSet* input, vtkDat
   toPoints->SetInputData(copy);
   toPoints->Update();
   vtkDataSet* averaged = toPoints->GetOutput();
-  const char* name = cellScalars->GetName();
-  if (!averaged || !(name ? averaged->GetPointData()->GetArray(name)
-                          : averaged->GetPointData()->GetArray(0)))
+  if (!averaged || averaged->GetPointData()->GetNumberOfArrays() != 1)
   {
     return nullptr;
   }

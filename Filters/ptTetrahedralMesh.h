@@ -86,8 +86,8 @@ VTKPTFILTERS_EXPORT std::string CopyScalars(vtkDataArray* array, int component, 
 /**
  * The cell array `cellScalars` of `input` averaged to its points
  * (vtkCellDataToPointData semantics) on a shallow copy of `input` holding
- * only that array. Returns the copy (its point data holds the averaged
- * array under the same name, or as its only array when it has none), or
+ * only that array. Returns the copy, whose point data holds the averaged
+ * array (same name) as its only array, GetPointData()->GetArray(0); or
  * nullptr when averaging failed.
  */
 VTKPTFILTERS_EXPORT vtkSmartPointer<vtkDataSet> AverageCellScalarsToPoints(

@@ -8,11 +8,10 @@
 #include "ptOptions.h"
 #include "ptProgressBar.h"
 #include "ptScene.h" // For ptrender::Error
+#include "ptTetrahedralMesh.h"
 #include "ptTiming.h"
 #include "ptView.h"
 
-#include "vtkCellData.h"
-#include "vtkCellDataToPointData.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -48,51 +47,25 @@ vtkSmartPointer<vtkUnstructuredGrid> ReferenceMesh(const Mesh& input, int compon
   vtkSmartPointer<vtkDataSet> averaged;
   if (scalars.CellData)
   {
-    averaged = vtk::TakeSmartPointer(input.Data->NewInstance());
-    averaged->ShallowCopy(input.Data);
-    averaged->GetPointData()->Initialize();
-    averaged->GetCellData()->Initialize();
-    averaged->GetCellData()->AddArray(values);
-    vtkNew<vtkCellDataToPointData> toPoints;
-    toPoints->SetInputData(averaged);
-    toPoints->Update();
-    averaged = toPoints->GetOutput();
-    values = averaged->GetPointData()->GetArray(values->GetName());
-    if (!values)
+    averaged = pt::AverageCellScalarsToPoints(input.Data, values);
+    if (!averaged)
     {
       throw Error(1, input.Where + ": averaging the cell array to the points failed");
     }
+    values = averaged->GetPointData()->GetArray(0);
   }
   vtkUnstructuredGrid* tets = input.Tetrahedra();
-  const vtkIdType numPoints = tets->GetNumberOfPoints();
-  if (values->GetNumberOfTuples() != numPoints)
+  std::vector<double> copied;
+  const std::string problem = pt::CopyScalars(
+    values, std::max(0, component), component < 0, tets->GetNumberOfPoints(), copied);
+  if (!problem.empty())
   {
-    throw Error(1, input.Where + ": the tetrahedralized mesh has " + std::to_string(numPoints) +
-        " points, the scalars " + std::to_string(values->GetNumberOfTuples()));
+    throw Error(1, input.Where + ": " + problem);
   }
   vtkNew<vtkDoubleArray> out;
   out->SetName("ptrender_scalars");
-  out->SetNumberOfTuples(numPoints);
-  const int components = values->GetNumberOfComponents();
-  const bool magnitude = component < 0 && components > 1;
-  const int k = std::max(0, std::min(component, components - 1));
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    if (magnitude)
-    {
-      double sum = 0;
-      for (int c = 0; c < components; ++c)
-      {
-        const double v = values->GetComponent(i, c);
-        sum += v * v;
-      }
-      out->SetValue(i, std::sqrt(sum));
-    }
-    else
-    {
-      out->SetValue(i, values->GetComponent(i, k));
-    }
-  }
+  out->SetNumberOfTuples(static_cast<vtkIdType>(copied.size()));
+  std::copy(copied.begin(), copied.end(), out->GetPointer(0));
   auto mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
   mesh->CopyStructure(tets);
   mesh->GetPointData()->AddArray(out);

@@ -17,6 +17,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 using pttest::Check;
@@ -138,8 +139,10 @@ int main()
     ug->GetCellData()->AddArray(c);
     const vtkMTimeType before = ug->GetMTime();
     vtkSmartPointer<vtkDataSet> averaged = pt::AverageCellScalarsToPoints(ug, c);
-    vtkDataArray* a = averaged ? averaged->GetPointData()->GetArray("c") : nullptr;
-    Check(a && a->GetNumberOfTuples() == 5, "cell scalars averaged to the 5 points");
+    vtkDataArray* a = averaged ? averaged->GetPointData()->GetArray(0) : nullptr;
+    Check(a && a->GetNumberOfTuples() == 5 && averaged->GetPointData()->GetNumberOfArrays() == 1 &&
+        a->GetName() == std::string("c"),
+      "cell scalars averaged to the 5 points, the only point array, named as the cell array");
     // Point 0 is in the first cell only, point 4 in the second, 1-3 in both.
     Check(a && a->GetTuple1(0) == 0.0 && a->GetTuple1(4) == 2.0 && a->GetTuple1(2) == 1.0,
       "the averages");
