@@ -8,6 +8,7 @@ set(classes
 # exported, and their headers installed beside the classes' (not wrapped:
 # they are not VTK classes), for the unit tests and for code built on them.
 set(sources
+  ptCamera.cxx
   ptCoveringPolygon.cxx
   ptRayIntegration.cxx
   ptReferenceRenderer.cxx
@@ -17,6 +18,7 @@ set(sources
   ptTransferFunction.cxx
   ptViewTransform.cxx)
 set(headers
+  ptCamera.h
   ptCoveringPolygon.h
   ptRayIntegration.h
   ptReferenceRenderer.h

@@ -417,7 +417,7 @@ inline int Composite(const SegmentIntegrator& integrator, std::vector<Segment>& 
 } // namespace
 
 //------------------------------------------------------------------------------
-bool ReferenceView::Set(const ReferenceCamera& camera, int width, int height, std::string& error)
+bool ReferenceView::Set(const Camera& camera, int width, int height, std::string& error)
 {
   if (width <= 0 || height <= 0)
   {
@@ -436,7 +436,7 @@ bool ReferenceView::Set(const ReferenceCamera& camera, int width, int height, st
     error = "the camera's position and focal point coincide";
     return false;
   }
-  vtkMath::Cross(this->Dop, camera.ViewUp, this->Right);
+  vtkMath::Cross(this->Dop, camera.ViewUp.data(), this->Right);
   if (!Normalize(this->Right))
   {
     error = "the camera's view up is parallel to its direction of projection";

@@ -59,6 +59,7 @@
 #ifndef ptReferenceRenderer_h
 #define ptReferenceRenderer_h
 
+#include "ptCamera.h"
 #include "ptTransferFunction.h"
 #include "vtkPTRenderingModule.h" // For export macro
 
@@ -71,18 +72,6 @@
 
 namespace pt
 {
-
-/// A camera with vtkCamera's semantics, as in camera.json.
-struct VTKPTRENDERING_EXPORT ReferenceCamera
-{
-  double Position[3] = { 0.0, 0.0, 1.0 };
-  double FocalPoint[3] = { 0.0, 0.0, 0.0 };
-  double ViewUp[3] = { 0.0, 1.0, 0.0 };
-  double ViewAngle = 30.0; ///< full vertical angle, degrees
-  bool ParallelProjection = false;
-  double ParallelScale = 1.0; ///< half the viewport height, world units
-  double ClippingRange[2] = { 0.01, 1000.01 };
-};
 
 /**
  * A ray o + t d. Under perspective d is not unit length: d . dop = 1, so t
@@ -102,7 +91,7 @@ class VTKPTRENDERING_EXPORT ReferenceView
 {
 public:
   /// Returns false with `error` set for a degenerate camera or size.
-  bool Set(const ReferenceCamera& camera, int width, int height, std::string& error);
+  bool Set(const Camera& camera, int width, int height, std::string& error);
   /// The ray through the centre of pixel (column, row), row 0 at the top.
   void PixelRay(int column, int row, ReferenceRay& ray) const;
   /// The ray through normalized device coordinates (x, y) in [-1, 1].
@@ -209,8 +198,8 @@ class VTKPTRENDERING_EXPORT ReferenceRenderer
 public:
   void SetMesh(const ReferenceMesh* mesh) { this->Mesh = mesh; }
   void SetTransferFunction(const TransferFunction& tf) { this->Integrator.SetTransferFunction(tf); }
-  void SetCamera(const ReferenceCamera& camera) { this->Camera = camera; }
-  const ReferenceCamera& GetCamera() const { return this->Camera; }
+  void SetCamera(const pt::Camera& camera) { this->Camera = camera; }
+  const pt::Camera& GetCamera() const { return this->Camera; }
   void SetSize(int width, int height)
   {
     this->Width = width;
@@ -284,7 +273,7 @@ public:
 private:
   const ReferenceMesh* Mesh = nullptr;
   SegmentIntegrator Integrator;
-  ReferenceCamera Camera;
+  pt::Camera Camera;
   int Width = 0;
   int Height = 0;
   double Background[3] = { 0.0, 0.0, 0.0 };

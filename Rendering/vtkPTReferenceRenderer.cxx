@@ -1,5 +1,6 @@
 #include "vtkPTReferenceRenderer.h"
 
+#include "ptCamera.h"
 #include "ptReferenceRenderer.h"
 #include "ptTetrahedralMesh.h"
 #include "ptTransferFunction.h"
@@ -376,14 +377,7 @@ int vtkPTReferenceRenderer::RenderImage()
                   "or user transform).");
     return 0;
   }
-  pt::ReferenceCamera camera;
-  cam->GetPosition(camera.Position);
-  cam->GetFocalPoint(camera.FocalPoint);
-  cam->GetViewUp(camera.ViewUp);
-  camera.ViewAngle = cam->GetViewAngle();
-  camera.ParallelProjection = cam->GetParallelProjection() != 0;
-  camera.ParallelScale = cam->GetParallelScale();
-  cam->GetClippingRange(camera.ClippingRange);
+  const pt::Camera camera = pt::Camera::FromVTK(cam);
 
   pt::ReferenceRenderer& renderer = impl.Renderer;
   renderer.SetMesh(&impl.Mesh);

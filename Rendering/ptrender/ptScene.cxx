@@ -216,6 +216,7 @@ Camera ReadCamera(const std::string& path)
 {
   const json doc = Parse(path);
   Camera cam;
+  cam.HasClippingRange = false; // unless the file gives one
   cam.Position = Vector3(doc, path, "position");
   cam.FocalPoint = Vector3(doc, path, "focal_point");
   cam.ViewUp = Vector3(doc, path, "view_up");
@@ -336,34 +337,6 @@ TransferFunction TransferFunctionFromProperty(vtkVolumeProperty* property, const
   tf.UnitDistance = property->GetScalarOpacityUnitDistance(0);
   tf.Background = { { background[0], background[1], background[2] } };
   return tf;
-}
-
-void ApplyCamera(const Camera& camera, vtkCamera* vtkcam)
-{
-  vtkcam->SetPosition(camera.Position.data());
-  vtkcam->SetFocalPoint(camera.FocalPoint.data());
-  vtkcam->SetViewUp(camera.ViewUp.data());
-  vtkcam->SetViewAngle(camera.ViewAngle);
-  vtkcam->SetParallelProjection(camera.ParallelProjection);
-  vtkcam->SetParallelScale(camera.ParallelScale);
-  if (camera.HasClippingRange)
-  {
-    vtkcam->SetClippingRange(camera.ClippingRange.data());
-  }
-}
-
-Camera CameraFromVTK(vtkCamera* vtkcam)
-{
-  Camera camera;
-  vtkcam->GetPosition(camera.Position.data());
-  vtkcam->GetFocalPoint(camera.FocalPoint.data());
-  vtkcam->GetViewUp(camera.ViewUp.data());
-  camera.ViewAngle = vtkcam->GetViewAngle();
-  camera.ParallelProjection = vtkcam->GetParallelProjection() != 0;
-  camera.ParallelScale = vtkcam->GetParallelScale();
-  camera.HasClippingRange = true;
-  vtkcam->GetClippingRange(camera.ClippingRange.data());
-  return camera;
 }
 
 namespace

@@ -11,12 +11,13 @@
 #ifndef ptScene_h
 #define ptScene_h
 
+#include "ptCamera.h" // For pt::Camera
+
 #include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-class vtkCamera;
 class vtkVolumeProperty;
 
 namespace ptrender
@@ -45,18 +46,8 @@ struct TransferFunction
   std::string OpacityModel;
 };
 
-/// camera.json
-struct Camera
-{
-  std::array<double, 3> Position = { { 0, 0, 1 } };
-  std::array<double, 3> FocalPoint = { { 0, 0, 0 } };
-  std::array<double, 3> ViewUp = { { 0, 1, 0 } };
-  double ViewAngle = 30.0;
-  bool ParallelProjection = false;
-  double ParallelScale = 1.0;
-  bool HasClippingRange = false;
-  std::array<double, 2> ClippingRange = { { 0.01, 1000.01 } };
-};
+/// camera.json: pt::Camera (ptCamera.h), with HasClippingRange false when the file gives none.
+using pt::Camera;
 
 /// Reads and validates a tf.json. Throws Error(2, ...).
 TransferFunction ReadTransferFunction(const std::string& path);
@@ -74,10 +65,6 @@ TransferFunction DefaultTransferFunction(double lo, double hi, double unitDistan
 void ApplyTransferFunction(const TransferFunction& tf, vtkVolumeProperty* property);
 /// The piecewise linear nodes of a property's colour and scalar opacity (component 0).
 TransferFunction TransferFunctionFromProperty(vtkVolumeProperty* property, const double background[3]);
-/// Position, focal point, view up, angle, projection, scale and (if given) clipping range.
-void ApplyCamera(const Camera& camera, vtkCamera* vtkcam);
-/// The camera as it is now, clipping range included.
-Camera CameraFromVTK(vtkCamera* vtkcam);
 
 /// JSON text in the scene format (one key per line, trailing newline).
 std::string ToJSON(const TransferFunction& tf);

@@ -170,7 +170,7 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
   this->Camera = this->Renderer->GetActiveCamera();
   if (!opt.Camera.empty())
   {
-    ApplyCamera(files.Camera, this->Camera);
+    files.Camera.ToVTK(this->Camera);
     if (!files.Camera.HasClippingRange)
     {
       this->Renderer->ResetCameraClippingRange();
@@ -197,7 +197,7 @@ void View::Save(const Options& opt) const
   }
   if (!opt.SaveCamera.empty())
   {
-    WriteTextFile(opt.SaveCamera, ToJSON(CameraFromVTK(this->Camera)));
+    WriteTextFile(opt.SaveCamera, ToJSON(Camera::FromVTK(this->Camera)));
   }
 }
 

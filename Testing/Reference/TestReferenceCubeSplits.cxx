@@ -47,9 +47,9 @@ const View Views[] = {
   { "diagonal parallel", { -3.0, -3.0, -3.0 }, { 0, 0, 0 }, { 0, 0, 1 }, true },
 };
 
-pt::ReferenceCamera Camera(const View& v)
+pt::Camera Camera(const View& v)
 {
-  pt::ReferenceCamera c;
+  pt::Camera c;
   for (int i = 0; i < 3; ++i)
   {
     c.Position[i] = v.Position[i];
@@ -65,7 +65,7 @@ pt::ReferenceCamera Camera(const View& v)
 }
 
 std::vector<double> Render(const pt::ReferenceMesh& mesh, const reftest::PiecewiseTF& tf,
-  const pt::ReferenceCamera& camera, int W, int H)
+  const pt::Camera& camera, int W, int H)
 {
   pt::ReferenceRenderer r;
   r.SetMesh(&mesh);
@@ -110,7 +110,7 @@ int main()
     const reftest::PiecewiseTF tf = MakeTF(linearTau);
     for (const View& v : Views)
     {
-      const pt::ReferenceCamera cam = Camera(v);
+      const pt::Camera cam = Camera(v);
       const auto a = Render(cube5, tf, cam, W, H);
       const auto b = Render(cube6, tf, cam, W, H);
       const auto c = Render(grid5, tf, cam, W, H);
@@ -135,7 +135,7 @@ int main()
     // The centre row under the axis-aligned parallel view (its rays lie in
     // the grid's plane y = 0; the centre one on the edge x = y = 0) against
     // an independent RK4 integral of s(z) along z from 1 to -1.
-    const pt::ReferenceCamera cam = Camera(Views[2]);
+    const pt::Camera cam = Camera(Views[2]);
     pt::ReferenceRenderer r;
     r.SetMesh(&grid6);
     r.SetTransferFunction(tf.ToPT());

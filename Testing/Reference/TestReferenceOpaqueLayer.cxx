@@ -102,7 +102,7 @@ void Parallel(const pt::ReferenceMesh& slab, const reftest::PiecewiseTF& tf)
   pt::ReferenceRenderer r;
   r.SetMesh(&slab);
   r.SetTransferFunction(tf.ToPT());
-  r.SetCamera(reftest::FromVTK(camera));
+  r.SetCamera(pt::Camera::FromVTK(camera));
   r.SetSize(W, H);
   r.SetBackground(0.9, 0.9, 0.9); // replaced by the per-pixel background
   r.SetPixelDepthLimits(depth);
@@ -362,7 +362,7 @@ void Wrapper(const pt::ReferenceMesh& slab, const reftest::PiecewiseTF& tf)
   pt::ReferenceRenderer r;
   r.SetMesh(&slab);
   r.SetTransferFunction(tf.ToPT());
-  r.SetCamera(reftest::FromVTK(camera));
+  r.SetCamera(pt::Camera::FromVTK(camera));
   r.SetSize(W, H);
   r.SetPixelDepthLimits(depth);
   r.SetPixelBackground(background);

@@ -196,7 +196,7 @@ int main(int argc, char* argv[])
     tf.SetColorPoints({ 0.0, 1.0 }, { { 1.0, 1.0, 1.0 }, { 1.0, 1.0, 1.0 } });
     tf.SetOpacityPoints({ 0.0, 1.0 }, { 0.5, 0.5 });
     tf.SetUnitDistance(1.0);
-    pt::ReferenceCamera camera;
+    pt::Camera camera;
     camera.Position[0] = camera.Position[1] = 0.25;
     camera.FocalPoint[0] = camera.FocalPoint[1] = 0.25;
     camera.Position[2] = 3.0;

@@ -50,9 +50,9 @@ reftest::PiecewiseTF TF()
   return tf;
 }
 
-pt::ReferenceCamera AxisCamera(bool parallel, int axis)
+pt::Camera AxisCamera(bool parallel, int axis)
 {
-  pt::ReferenceCamera c;
+  pt::Camera c;
   for (int i = 0; i < 3; ++i)
   {
     c.Position[i] = 0.0;
@@ -99,7 +99,7 @@ void Watertight(int split, bool moved, bool parallel, int axis)
   pt::ReferenceRenderer r;
   r.SetMesh(&mesh);
   r.SetTransferFunction(tf.ToPT());
-  const pt::ReferenceCamera cam = AxisCamera(parallel, axis);
+  const pt::Camera cam = AxisCamera(parallel, axis);
   r.SetCamera(cam);
   r.SetSize(W, H);
   if (!REF_RENDER(r))
@@ -161,7 +161,7 @@ void TiledEqualsBruteForce(bool parallel)
 {
   const pt::ReferenceMesh mesh = Box(5, true, true);
   const reftest::PiecewiseTF tf = TF();
-  pt::ReferenceCamera cam;
+  pt::Camera cam;
   const double pos[3] = { 2.2, -2.9, 1.7 };
   for (int i = 0; i < 3; ++i)
   {

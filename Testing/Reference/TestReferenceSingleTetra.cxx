@@ -85,7 +85,7 @@ void Run(bool parallel, bool linearTau)
     (v[0][1] + v[1][1] + v[2][1] + v[3][1]) / 4, (v[0][2] + v[1][2] + v[2][2] + v[3][2]) / 4 };
   pt::ReferenceView view;
   std::string error;
-  PT_CHECK(view.Set(reftest::FromVTK(camera), W, H, error));
+  PT_CHECK(view.Set(pt::Camera::FromVTK(camera), W, H, error));
   double vc[3];
   view.ToView(centroid.data(), vc);
   double x = vc[0], y = vc[1];

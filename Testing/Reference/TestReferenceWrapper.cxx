@@ -174,12 +174,12 @@ int main()
     pt::ReferenceRenderer direct;
     direct.SetMesh(&mesh);
     direct.SetTransferFunction(tf);
-    pt::ReferenceCamera rc;
-    camera->GetPosition(rc.Position);
-    camera->GetFocalPoint(rc.FocalPoint);
-    camera->GetViewUp(rc.ViewUp);
+    pt::Camera rc;
+    camera->GetPosition(rc.Position.data());
+    camera->GetFocalPoint(rc.FocalPoint.data());
+    camera->GetViewUp(rc.ViewUp.data());
     rc.ViewAngle = camera->GetViewAngle();
-    camera->GetClippingRange(rc.ClippingRange);
+    camera->GetClippingRange(rc.ClippingRange.data());
     direct.SetCamera(rc);
     direct.SetSize(40, 30);
     direct.SetBackground(0.1, 0.2, 0.3);

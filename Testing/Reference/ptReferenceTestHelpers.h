@@ -178,19 +178,6 @@ struct CameraRays
   }
 };
 
-inline pt::ReferenceCamera FromVTK(vtkCamera* c)
-{
-  pt::ReferenceCamera rc;
-  c->GetPosition(rc.Position);
-  c->GetFocalPoint(rc.FocalPoint);
-  c->GetViewUp(rc.ViewUp);
-  rc.ViewAngle = c->GetViewAngle();
-  rc.ParallelProjection = c->GetParallelProjection() != 0;
-  rc.ParallelScale = c->GetParallelScale();
-  c->GetClippingRange(rc.ClippingRange);
-  return rc;
-}
-
 /// The renderer set up for one test image: mesh (kept by pointer), transfer
 /// function, the VTK camera's view, size and background colour.
 inline void Configure(pt::ReferenceRenderer& r, const pt::ReferenceMesh& mesh,
@@ -199,7 +186,7 @@ inline void Configure(pt::ReferenceRenderer& r, const pt::ReferenceMesh& mesh,
 {
   r.SetMesh(&mesh);
   r.SetTransferFunction(tf);
-  r.SetCamera(FromVTK(camera));
+  r.SetCamera(pt::Camera::FromVTK(camera));
   r.SetSize(width, height);
   r.SetBackground(bgR, bgG, bgB);
 }
