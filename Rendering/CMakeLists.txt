@@ -26,6 +26,25 @@ set(headers
   ptTransferFunction.h
   ptViewTransform.h)
 
+# The mapper's own parts, internal to it (not installed, not wrapped): the
+# frame's state, the input caches, and one class per OpenGL pass.
+set(private_sources
+  ptABuffer.cxx
+  ptCellPass.cxx
+  ptClassicPass.cxx
+  ptExactPass.cxx
+  ptFrameState.cxx
+  ptMeshCache.cxx
+  ptRenderTarget.cxx)
+set(private_headers
+  ptABuffer.h
+  ptCellPass.h
+  ptClassicPass.h
+  ptExactPass.h
+  ptFrameState.h
+  ptMeshCache.h
+  ptRenderTarget.h)
+
 # Shaders live in glsl/ and are embedded at build time as C strings.
 set(shader_files
   glsl/ptTrianglesVS.glsl
@@ -52,6 +71,6 @@ endforeach ()
 
 vtk_module_add_module(PT::Rendering
   CLASSES         ${classes}
-  SOURCES         ${sources} ${shader_sources}
-  PRIVATE_HEADERS ${headers} ${shader_headers})
+  SOURCES         ${sources} ${private_sources} ${shader_sources}
+  PRIVATE_HEADERS ${headers} ${private_headers} ${shader_headers})
 vtk_module_install_headers(FILES ${headers})

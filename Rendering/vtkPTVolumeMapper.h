@@ -56,6 +56,11 @@ class vtkOpenGLRenderWindow;
 class vtkPTMPVOSort;
 class vtkShaderProgram;
 class vtkVisibilitySort;
+namespace pt
+{
+class CellPass;
+struct FrameState;
+}
 
 class VTKPTRENDERING_EXPORT vtkPTVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
@@ -304,23 +309,14 @@ protected:
   vtkIdType NumberOfDegenerateCells = 0;
   bool LastRenderAborted = false;
 
+  // The stages of Render, in order; the passes they use are internal
+  // (ptRenderTarget, ptClassicPass, ptExactPass, ptABuffer).
   bool UpdateMesh();
   bool UpdateColors(vtkVolume* vol);
-  void UpdateWorldPoints(vtkVolume* vol);
-  bool SortCells(vtkRenderer* ren, vtkVolume* vol);
-  void ProjectTetrahedra(vtkRenderer* ren);
-  void DecomposeTetrahedra(vtkRenderer* ren, vtkIdType first, vtkIdType last);
-  void DrawBatch(vtkShaderProgram* program, bool abuffer);
-  void ResetCellCounters();
-  void SelectExactPrimitives(vtkRenderer* ren);
-  void SelectExactBatch(vtkRenderer* ren, vtkIdType first, vtkIdType last);
-  bool DrawTriangles(vtkRenderer* ren);
+  bool SortCells(vtkRenderer* ren, vtkVolume* vol, pt::FrameState& frame);
+  bool DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::FrameState& frame);
+  bool DrawCells(vtkOpenGLRenderWindow* renWin, pt::CellPass& pass, pt::FrameState& frame);
   bool ContinueFrame(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction);
-  bool DrawClassic(vtkRenderer* ren);
-  bool DrawExact(vtkRenderer* ren);
-  bool BeginABuffer(int width, int height);
-  bool ResolveABuffer(vtkRenderer* ren, int width, int height);
-  void ReadVolumeImage(int width, int height);
 
 private:
   vtkPTVolumeMapper(const vtkPTVolumeMapper&) = delete;

@@ -1,0 +1,211 @@
+#include "ptABuffer.h"
+
+#include "vtkObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+// Shaders, embedded at build time from glsl/.
+#include "ptABufferDec.h"
+#include "ptABufferFS.h"
+#include "ptABufferResolveCS.h"
+
+#include <algorithm>
+#include <string>
+
+namespace pt
+{
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* ABuffer::ReadyProgram(
+  vtkOpenGLRenderWindow* renWin, const char* vertex, const char* fragment, bool abuffer)
+{
+  std::string vs = vertex;
+  std::string fs = fragment;
+  if (abuffer)
+  {
+    vtkShaderProgram::Substitute(vs, "//VTK::System::Dec", "#version 430 core");
+    vtkShaderProgram::Substitute(fs, "//VTK::System::Dec", "#version 430 core");
+    vtkShaderProgram::Substitute(fs, "//PT::Output::Dec", ptABufferFS);
+    vtkShaderProgram::Substitute(fs, "//PT::ABuffer::Dec", ptABufferDec);
+  }
+  else
+  {
+    vtkShaderProgram::Substitute(
+      fs, "//PT::Output::Dec", "//VTK::Output::Dec\n#define PT_OUTPUT(c, key) gl_FragData[0] = c");
+  }
+  return renWin->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+}
+
+std::size_t ABuffer::BudgetNodes(int budgetMiB)
+{
+  return static_cast<std::size_t>(budgetMiB) * 1024 * 1024 / NodeBytes;
+}
+
+//------------------------------------------------------------------------------
+// The order-independent mode, first pass: empty lists, zero counters.
+bool ABuffer::Begin(int width, int height, int budgetMiB, std::size_t lastFragments)
+{
+  if (!this->Heads)
+  {
+    GLuint buffers[3];
+    glGenBuffers(3, buffers);
+    this->Heads = buffers[0];
+    this->Counters = buffers[1];
+    this->Nodes = buffers[2];
+  }
+  const std::size_t budgetNodes = BudgetNodes(budgetMiB);
+  if (this->Size[0] != width || this->Size[1] != height)
+  {
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Heads);
+    glBufferData(GL_SHADER_STORAGE_BUFFER,
+      static_cast<GLsizeiptr>(sizeof(GLuint)) * width * height, nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Counters);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, 3 * sizeof(GLuint), nullptr, GL_DYNAMIC_DRAW);
+    this->Size[0] = width;
+    this->Size[1] = height;
+  }
+  // Start at 8 fragments a pixel; grown from the last frame's count.
+  std::size_t wanted = std::max<std::size_t>(this->Capacity,
+    std::min<std::size_t>(budgetNodes, static_cast<std::size_t>(8) * width * height));
+  if (lastFragments > wanted)
+  {
+    wanted = std::min<std::size_t>(budgetNodes, 2 * lastFragments);
+  }
+  if (wanted != this->Capacity)
+  {
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Nodes);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(wanted * NodeBytes), nullptr,
+      GL_DYNAMIC_DRAW);
+    this->Capacity = wanted;
+  }
+  const GLuint empty = 0xFFFFFFFFu;
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Heads);
+  glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+  const GLuint zero[3] = { 0, 0, 0 };
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Counters);
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zero), zero);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, this->Heads);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, this->Counters);
+  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, this->Counters);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, this->Nodes);
+  return true;
+}
+
+void ABuffer::SetUniforms(vtkShaderProgram* program) const
+{
+  program->SetUniformi("abufferWidth", this->Size[0]);
+  glUniform1ui(program->FindUniform("abufferCapacity"), static_cast<GLuint>(this->Capacity));
+}
+
+//------------------------------------------------------------------------------
+// The order-independent mode, second pass: sort and composite every pixel's
+// list into the float colour buffer; a frame whose fragments did not fit is
+// flagged so that it is drawn again in cell order.
+ABuffer::Outcome ABuffer::Resolve(
+  vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, int budgetMiB, vtkObject* owner)
+{
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_ATOMIC_COUNTER_BARRIER_BIT);
+  GLuint counters[3] = { 0, 0, 0 };
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Counters);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(counters), counters);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  this->Fragments = counters[0];
+  if (counters[1] > 0 || counters[0] > this->Capacity)
+  {
+    if (this->Capacity >= BudgetNodes(budgetMiB))
+    {
+      vtkWarningWithObjectMacro(owner,
+        "The A-buffer needs " << counters[0] << " fragments ("
+                              << (counters[0] * static_cast<double>(NodeBytes) / (1024 * 1024))
+                              << " MiB), over the budget of " << budgetMiB
+                              << " MiB: this frame is drawn in cell order.");
+      return Outcome::FallBack;
+    }
+    return Outcome::Grow; // Begin grows the storage from GetFragments()
+  }
+  if (!this->BuildResolveProgram(owner))
+  {
+    return Outcome::Failed;
+  }
+  const int width = this->Size[0];
+  const int height = this->Size[1];
+  renWin->GetShaderCache()->ReleaseCurrentShader();
+  glUseProgram(this->ResolveProgram);
+  glUniform1i(glGetUniformLocation(this->ResolveProgram, "abufferWidth"), width);
+  glUniform1i(glGetUniformLocation(this->ResolveProgram, "abufferHeight"), height);
+  glBindImageTexture(0, color->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glDispatchCompute((width + 7) / 8, (height + 7) / 8, 1);
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+    GL_FRAMEBUFFER_BARRIER_BIT);
+  glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glUseProgram(0);
+  // A pixel with more fragments than the resolve can sort would lose its
+  // farthest ones: draw the frame in cell order instead.
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Counters);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(counters), counters);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  if (counters[2] > 0)
+  {
+    vtkWarningWithObjectMacro(owner, << counters[2]
+                                     << " pixels have more fragments than the A-buffer resolve "
+                                     << "sorts: this frame is drawn in cell order.");
+    return Outcome::FallBack;
+  }
+  return Outcome::Resolved;
+}
+
+// VTK 9.2's shader classes have no compute stage: compiled here, once.
+bool ABuffer::BuildResolveProgram(vtkObject* owner)
+{
+  if (this->ResolveProgram)
+  {
+    return true;
+  }
+  GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
+  std::string resolveSource = ptABufferResolveCS;
+  vtkShaderProgram::Substitute(resolveSource, "//PT::ABuffer::Dec", ptABufferDec);
+  const char* source = resolveSource.c_str();
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint compiled = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &compiled);
+  GLuint program = glCreateProgram();
+  glAttachShader(program, shader);
+  glLinkProgram(program);
+  GLint linked = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  glDeleteShader(shader);
+  if (!compiled || !linked)
+  {
+    char log[2048] = "";
+    glGetProgramInfoLog(program, sizeof(log), nullptr, log);
+    glDeleteProgram(program);
+    vtkErrorWithObjectMacro(owner, "Could not build the A-buffer resolve shader: " << log);
+    return false;
+  }
+  this->ResolveProgram = program;
+  return true;
+}
+
+void ABuffer::ReleaseGraphicsResources()
+{
+  if (this->Heads)
+  {
+    GLuint buffers[3] = { this->Heads, this->Counters, this->Nodes };
+    glDeleteBuffers(3, buffers);
+    this->Heads = this->Counters = this->Nodes = 0;
+    this->Capacity = 0;
+    this->Size[0] = this->Size[1] = 0;
+  }
+  if (this->ResolveProgram)
+  {
+    glDeleteProgram(this->ResolveProgram);
+    this->ResolveProgram = 0;
+  }
+}
+
+} // namespace pt

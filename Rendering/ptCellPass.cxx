@@ -1,0 +1,53 @@
+#include "ptCellPass.h"
+
+#include "ptFrameState.h"
+
+#include "vtkNew.h"
+#include "vtkTimerLog.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+
+namespace pt
+{
+
+// The frame's cells a batch at a time, in visibility order: MakeBatch fills
+// the buffers with the primitives of slots [first, last) and says whether
+// there is anything to draw; DrawBatch draws them, and the driver is let
+// start on them while the next batch is made. Making counts to
+// frame.BatchTime (the decompose stage).
+bool CellPass::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, FrameState& frame,
+  vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner,
+  const std::function<bool(vtkShaderProgram*, double)>& goOn)
+{
+  vtkShaderProgram* program = this->Begin(renWin, mesh, frame, sceneDepth, abuffer, owner);
+  if (!program)
+  {
+    return false;
+  }
+  frame.Counts = CellCounts();
+  const vtkIdType numCells = frame.NumberOfCells;
+  vtkNew<vtkTimerLog> timer;
+  for (vtkIdType first = 0; first < numCells; first += CellsPerBatch)
+  {
+    const vtkIdType last = std::min(numCells, first + CellsPerBatch);
+    timer->StartTimer();
+    const bool any = this->MakeBatch(mesh, frame, first, last);
+    timer->StopTimer();
+    frame.BatchTime += timer->GetElapsedTime();
+    if (any)
+    {
+      this->DrawBatch(program, abuffer);
+      glFlush();
+    }
+    if (!goOn(program, static_cast<double>(last) / static_cast<double>(numCells)) &&
+      last < numCells)
+    {
+      break;
+    }
+  }
+  this->End();
+  return true;
+}
+
+} // namespace pt

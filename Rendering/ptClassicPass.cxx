@@ -1,0 +1,287 @@
+#include "ptClassicPass.h"
+
+#include "ptABuffer.h"
+#include "ptFrameState.h"
+#include "ptMeshCache.h"
+#include "ptTetraClassification.h"
+#include "ptThickPoint.h"
+
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
+#include "vtk_glew.h"
+
+// Shaders, embedded at build time from glsl/.
+#include "ptTrianglesFS.h"
+#include "ptTrianglesVS.h"
+
+#include <algorithm>
+#include <atomic>
+
+namespace pt
+{
+namespace
+{
+// One vertex of the triangle buffer: NDC position, colour, opacity.
+constexpr int FloatsPerVertex = 7;
+// Each tetrahedron owns 5 vertices (its 4 corners and the thick vertex) and
+// 4 triangle slots; unused slots are collapsed onto one vertex.
+constexpr int VerticesPerTetrahedron = 5;
+constexpr int IndicesPerTetrahedron = 12;
+}
+
+ClassicPass::ClassicPass() = default;
+ClassicPass::~ClassicPass() = default;
+
+//------------------------------------------------------------------------------
+// Section 2.3 for every point, once per frame: view coordinates, in front of
+// the eye or not, frustum outcode. The cells are decomposed afterwards, a
+// batch at a time, as they are drawn (MakeBatch).
+void ClassicPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
+{
+  const vtkIdType numPoints = mesh.GetNumberOfPoints();
+  const ViewTransform& view = frame.View;
+  const double* eye = view.GetEye();
+
+  this->NDC.resize(3 * static_cast<std::size_t>(numPoints));
+  this->InFront.resize(static_cast<std::size_t>(numPoints));
+  this->Outcode.resize(static_cast<std::size_t>(numPoints));
+  const bool parallel = eye[3] == 0.0;
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const double w = view.Project(&mesh.World[3 * i], &this->NDC[3 * i]);
+      this->InFront[i] = parallel || w > 0.0;
+      this->Outcode[i] = view.Outcode(&mesh.World[3 * i]);
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+// Section 2.6 for the classic method: the triangles carry colour and opacity
+// per vertex, Gouraud shaded; the hardware depth test against the opaque
+// scene's depth (section 4) keeps what lies behind opaque surfaces out.
+vtkShaderProgram* ClassicPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCache&,
+  const FrameState&, vtkTextureObject*, const ABuffer* abuffer, vtkObject* owner)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  // Depth tested against the opaque geometry, never written: the triangles
+  // are transparent and overlap.
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  vtkShaderProgram* program =
+    ABuffer::ReadyProgram(renWin, ptTrianglesVS, ptTrianglesFS, abuffer != nullptr);
+  if (!program)
+  {
+    vtkErrorWithObjectMacro(owner, "Could not compile the projected-tetrahedra shaders.");
+  }
+  return program;
+}
+
+//------------------------------------------------------------------------------
+// Sections 2.2 to 2.5 for the cells in slots [first, last) of the visibility
+// order: classify, decompose around the thick point, integrate at the thick
+// vertex. Slot i of the batch's buffers belongs to the (first + i)-th cell
+// of the order, so drawing the buffers in sequence composites back to
+// front. Adds to the frame's counters.
+bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last)
+{
+  const ViewTransform& view = frame.View;
+  const double* eye = view.GetEye();
+  const std::size_t batch = static_cast<std::size_t>(last - first);
+  this->Vertices.resize(batch * VerticesPerTetrahedron * FloatsPerVertex);
+  this->Indices.resize(batch * IndicesPerTetrahedron);
+
+  std::atomic<vtkIdType> triangles(0), behindEye(0), degenerate(0), transparent(0), outside(0);
+  const IntegrationForm form = this->Form;
+  const vtkIdType* order = frame.Order;
+  const TransferFunction& tf = mesh.Transfer;
+
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType localTriangles = 0, localBehind = 0, localDegenerate = 0, localTransparent = 0,
+              localOutside = 0;
+    double world[4][3], ndc[4][3], scalar[4];
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      const vtkIdType cell = order[slot];
+      const vtkIdType* pts = &mesh.TetPoints[4 * cell];
+      const std::size_t local = static_cast<std::size_t>(slot - first);
+      float* vert = &this->Vertices[local * VerticesPerTetrahedron * FloatsPerVertex];
+      std::uint32_t* idx = &this->Indices[local * IndicesPerTetrahedron];
+      const std::uint32_t base = static_cast<std::uint32_t>(local * VerticesPerTetrahedron);
+
+      bool inFront = true;
+      for (int v = 0; v < 4; ++v)
+      {
+        const vtkIdType p = pts[v];
+        inFront = inFront && this->InFront[p];
+        for (int k = 0; k < 3; ++k)
+        {
+          world[v][k] = mesh.World[3 * p + k];
+          ndc[v][k] = this->NDC[3 * p + k];
+        }
+        scalar[v] = mesh.Scalars[p];
+      }
+
+      ProjectedTetrahedron projected;
+      bool drawn = false;
+      if (!mesh.CellVisible[cell])
+      {
+        ++localTransparent;
+      }
+      else if (this->Outcode[pts[0]] & this->Outcode[pts[1]] & this->Outcode[pts[2]] &
+        this->Outcode[pts[3]])
+      {
+        ++localOutside;
+      }
+      else if (!inFront)
+      {
+        ++localBehind;
+      }
+      else
+      {
+        // Section 2.2. A near-degenerate case the tolerance cannot place in
+        // one of the five classes is classified again with exact signs.
+        TetraClassification cls = ClassifyTetrahedron(world, eye);
+        if (cls.Class == TetraClass::Degenerate && cls.NumberOfPlus + cls.NumberOfMinus > 0)
+        {
+          cls = ClassifyTetrahedron(world, eye, 0.0);
+        }
+        if (!DecomposeTetrahedron(cls, world, ndc, scalar, view, projected))
+        {
+          ++localDegenerate;
+        }
+        else
+        {
+          drawn = true;
+        }
+      }
+
+      // The four corners: on the outline, zero thickness, opacity 0, the
+      // colour of their own scalar (section 2.6).
+      for (int v = 0; v < 4; ++v)
+      {
+        const vtkIdType p = pts[v];
+        float* out = vert + v * FloatsPerVertex;
+        out[0] = static_cast<float>(ndc[v][0]);
+        out[1] = static_cast<float>(ndc[v][1]);
+        out[2] = static_cast<float>(ndc[v][2]);
+        out[3] = mesh.PointColor[3 * p + 0];
+        out[4] = mesh.PointColor[3 * p + 1];
+        out[5] = mesh.PointColor[3 * p + 2];
+        out[6] = 0.0f;
+      }
+
+      float* thick = vert + ThickVertex * FloatsPerVertex;
+      double alpha = 0.0;
+      if (drawn)
+      {
+        // Section 2.5 at the thick vertex.
+        const double tauFront = tf.Extinction(projected.FrontScalar);
+        const double tauBack = tf.Extinction(projected.BackScalar);
+        alpha = SegmentOpacity(form, projected.Thickness, tauFront, tauBack);
+        double cFront[3], cBack[3], c[3];
+        tf.Color(projected.FrontScalar, cFront);
+        tf.Color(projected.BackScalar, cBack);
+        SegmentColor(cFront, cBack, c);
+        thick[0] = static_cast<float>(projected.ThickNDC[0]);
+        thick[1] = static_cast<float>(projected.ThickNDC[1]);
+        thick[2] = static_cast<float>(projected.ThickNDC[2]);
+        thick[3] = static_cast<float>(c[0]);
+        thick[4] = static_cast<float>(c[1]);
+        thick[5] = static_cast<float>(c[2]);
+        thick[6] = static_cast<float>(alpha);
+        if (!(alpha > 0.0))
+        {
+          // Opacity is zero at every vertex: the cell cannot change the image.
+          ++localTransparent;
+          drawn = false;
+        }
+      }
+      else
+      {
+        std::fill(thick, thick + FloatsPerVertex, 0.0f);
+      }
+
+      const int numTriangles = drawn ? projected.NumberOfTriangles : 0;
+      for (int t = 0; t < 4; ++t)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          idx[3 * t + k] = base + (t < numTriangles ? projected.Triangles[t][k] : 0);
+        }
+      }
+      localTriangles += numTriangles;
+    }
+    triangles += localTriangles;
+    behindEye += localBehind;
+    degenerate += localDegenerate;
+    transparent += localTransparent;
+    outside += localOutside;
+  });
+
+  // Keep only the triangles that exist, in order: empty slots cost the
+  // rasterizer triangle setup even though they cover no pixel.
+  std::size_t kept = 0;
+  std::uint32_t* indices = this->Indices.data();
+  const std::size_t numSlots = this->Indices.size() / 3;
+  for (std::size_t t = 0; t < numSlots; ++t)
+  {
+    const std::uint32_t* tri = indices + 3 * t;
+    if (tri[0] != tri[1] || tri[1] != tri[2])
+    {
+      std::uint32_t* out = indices + 3 * kept++;
+      out[0] = tri[0];
+      out[1] = tri[1];
+      out[2] = tri[2];
+    }
+  }
+  this->Indices.resize(3 * kept);
+
+  CellCounts& counts = frame.Counts;
+  counts.TrianglesDrawn += triangles;
+  counts.OutsideView += outside;
+  counts.BehindEye += behindEye;
+  counts.Degenerate += degenerate;
+  counts.Transparent += transparent;
+  return !this->Indices.empty();
+}
+
+// One batch of triangles, uploaded to VBO and IBO and drawn.
+void ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer)
+{
+  this->VAO->Bind();
+  this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  this->IBO->Upload(this->Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+  if (this->AttributesBoundFor != program)
+  {
+    this->VAO->ReleaseGraphicsResources();
+    this->VAO->Bind();
+    const size_t stride = FloatsPerVertex * sizeof(float);
+    this->VAO->AddAttributeArray(program, this->VBO, "ndcPosition", 0, stride, VTK_FLOAT, 3, false);
+    this->VAO->AddAttributeArray(
+      program, this->VBO, "colorAlpha", 3 * sizeof(float), stride, VTK_FLOAT, 4, false);
+    this->AttributesBoundFor = program;
+  }
+  if (abuffer)
+  {
+    abuffer->SetUniforms(program);
+  }
+  this->IBO->Bind();
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(this->Indices.size()), GL_UNSIGNED_INT, nullptr);
+  this->IBO->Release();
+  this->VAO->Release();
+}
+
+void ClassicPass::ReleaseGraphicsResources(vtkWindow*)
+{
+  this->VBO->ReleaseGraphicsResources();
+  this->IBO->ReleaseGraphicsResources();
+  this->VAO->ReleaseGraphicsResources();
+  this->AttributesBoundFor = nullptr;
+}
+
+} // namespace pt

@@ -1,0 +1,494 @@
+#include "ptExactPass.h"
+
+#include "ptABuffer.h"
+#include "ptCoveringPolygon.h"
+#include "ptFrameState.h"
+#include "ptMeshCache.h"
+#include "ptTetraClassification.h"
+#include "ptTetraGeometry.h"
+
+#include "vtkCamera.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+// Shaders, embedded at build time from glsl/.
+#include "ptExactFS.h"
+#include "ptExactVS.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace pt
+{
+
+// The exact method, per frame: what each cell rasterizes, in visibility order.
+// Its fragments find their cell's segment from their own pixel ray
+// (glsl/ptExactFS.glsl), so a cell needs one fragment on every pixel whose
+// centre its projection contains, and no more than one.
+// - A cell wholly in front of the near plane draws its covering polygon
+//   (pt::CoveringPolygon): the hull of its projected vertices grown by
+//   CoverageMargin pixels, so that the rasterizer's vertex snapping cannot
+//   take a pixel centre that lies in the projection away from it.
+// - A cell reaching across the near plane (the eye inside it or near it),
+//   or projecting far outside the window, draws its back faces, which
+//   OpenGL clips in homogeneous coordinates: every ray through the cell
+//   leaves it through one back face, whether the eye is outside the cell or
+//   inside it (then all four faces are back faces).
+// Each vertex is 5 floats: clip coordinates and the cell's index. Here
+// (ProjectPoints), per point, what the cells' primitives are made of;
+// MakeBatch makes them, a batch of cells at a time, as DrawBatch draws them.
+namespace
+{
+constexpr double CoverageMargin = 1.0 / 32.0; // pixels; snapping moves vertices 1/512
+constexpr double CoverageGuardBand = 64.0;    // |NDC| beyond which a cell draws its back faces
+constexpr int ExactVertexFloats = 5;
+
+// A 4x4 row-major double matrix as OpenGL's column-major floats.
+void ToColumnMajor(const double m[16], float out[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[4 * c + r] = static_cast<float>(m[4 * r + c]);
+    }
+  }
+}
+}
+
+ExactPass::ExactPass() = default;
+ExactPass::~ExactPass() = default;
+
+void ExactPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
+{
+  const vtkIdType numPoints = mesh.GetNumberOfPoints();
+  const ViewTransform& view = frame.View;
+  const int width = frame.Size[0], height = frame.Size[1];
+
+  // Per point: clip coordinates, pixel position, frustum outcode, and
+  // whether it may take part in a covering polygon.
+  this->Outcode.resize(static_cast<std::size_t>(numPoints));
+  this->Clip.resize(4 * static_cast<std::size_t>(numPoints));
+  this->Pixel.resize(2 * static_cast<std::size_t>(numPoints));
+  this->Coverable.resize(static_cast<std::size_t>(numPoints));
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double* c = &this->Clip[4 * i];
+      view.ToClip(&mesh.World[3 * i], c);
+      this->Outcode[i] = ViewTransform::ClipOutcode(c);
+      const bool inFront = c[3] > 0.0 && c[2] >= -c[3];
+      const double x = inFront ? c[0] / c[3] : 0.0;
+      const double y = inFront ? c[1] / c[3] : 0.0;
+      this->Coverable[i] = inFront && std::abs(x) <= CoverageGuardBand &&
+        std::abs(y) <= CoverageGuardBand;
+      this->Pixel[2 * i] = 0.5 * (x + 1.0) * width;
+      this->Pixel[2 * i + 1] = 0.5 * (y + 1.0) * height;
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+// The exact method's primitives for the cells in slots [first, last) of the
+// visibility order (see ProjectPoints), into Vertices; adds to
+// the frame's counters.
+bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last)
+{
+  const double* eye = frame.View.GetEye();
+  const int width = frame.Size[0], height = frame.Size[1];
+
+  // The primitives of the cell in slot `slot`: the number of vertices, and
+  // the vertices themselves when out is given. Counted once, then written
+  // at each slot's offset, so that the output stays in visibility order.
+  enum Skip : int
+  {
+    DRAWN = 0,
+    TRANSPARENT_CELL,
+    OUTSIDE_VIEW,
+    FLAT_CELL
+  };
+  auto cellPrimitives = [&](vtkIdType slot, float* out, int& skip) -> int {
+    const vtkIdType cell = frame.Order[slot];
+    const vtkIdType* pts = &mesh.TetPoints[4 * cell];
+    skip = DRAWN;
+    if (!mesh.CellVisible[cell])
+    {
+      skip = TRANSPARENT_CELL;
+      return 0;
+    }
+    if (this->Outcode[pts[0]] & this->Outcode[pts[1]] & this->Outcode[pts[2]] & this->Outcode[pts[3]])
+    {
+      skip = OUTSIDE_VIEW;
+      return 0;
+    }
+    double world[4][3];
+    for (int v = 0; v < 4; ++v)
+    {
+      std::copy(&mesh.World[3 * pts[v]], &mesh.World[3 * pts[v]] + 3, world[v]);
+    }
+    const TetraClassification cls = ClassifyTetrahedron(world, eye);
+    if (cls.NumberOfPlus + cls.NumberOfMinus + cls.NumberOfZero == 0)
+    {
+      skip = FLAT_CELL;
+      return 0;
+    }
+    const float cellIndex = static_cast<float>(cell);
+    auto emit = [&](int n, const double* clip) {
+      if (out)
+      {
+        float* o = out + ExactVertexFloats * n;
+        for (int k = 0; k < 4; ++k)
+        {
+          o[k] = static_cast<float>(clip[k]);
+        }
+        o[4] = cellIndex;
+      }
+    };
+    if (this->Coverable[pts[0]] && this->Coverable[pts[1]] && this->Coverable[pts[2]] &&
+      this->Coverable[pts[3]])
+    {
+      double pixels[4][2], polygon[4][2];
+      for (int v = 0; v < 4; ++v)
+      {
+        pixels[v][0] = this->Pixel[2 * pts[v]];
+        pixels[v][1] = this->Pixel[2 * pts[v] + 1];
+      }
+      const int n = CoveringPolygon(pixels, CoverageMargin, polygon);
+      if (out)
+      {
+        static const int fan[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
+        for (int t = 0; t < n - 2; ++t)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            const double* q = polygon[fan[t][k]];
+            const double clip[4] = { 2.0 * q[0] / width - 1.0, 2.0 * q[1] / height - 1.0, 0.0, 1.0 };
+            emit(3 * t + k, clip);
+          }
+        }
+      }
+      return 3 * (n - 2);
+    }
+    int count = 0;
+    for (int f = 0; f < 4; ++f)
+    {
+      if (cls.Face[f] < 0)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          emit(count++, &this->Clip[4 * pts[TetraFaceVertices[f][k]]]);
+        }
+      }
+    }
+    return count;
+  };
+
+  // Offsets are local to the batch: slot first + i at Offsets[i].
+  const vtkIdType batch = last - first;
+  this->Offsets.resize(static_cast<std::size_t>(batch) + 1);
+  std::atomic<vtkIdType> degenerate(0), transparent(0), outside(0);
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType counts[4] = { 0, 0, 0, 0 };
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      int skip;
+      this->Offsets[slot - first + 1] =
+        static_cast<std::size_t>(cellPrimitives(slot, nullptr, skip));
+      ++counts[skip];
+    }
+    transparent += counts[TRANSPARENT_CELL];
+    outside += counts[OUTSIDE_VIEW];
+    degenerate += counts[FLAT_CELL];
+  });
+  this->Offsets[0] = 0;
+  for (vtkIdType i = 0; i < batch; ++i)
+  {
+    this->Offsets[i + 1] += this->Offsets[i];
+  }
+  const std::size_t vertices = this->Offsets[batch];
+  this->Vertices.resize(ExactVertexFloats * vertices);
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      const std::size_t offset = this->Offsets[slot - first];
+      if (this->Offsets[slot - first + 1] > offset)
+      {
+        int skip;
+        cellPrimitives(slot, &this->Vertices[ExactVertexFloats * offset], skip);
+      }
+    }
+  });
+  CellCounts& counts = frame.Counts;
+  counts.TrianglesDrawn += static_cast<vtkIdType>(vertices / 3);
+  counts.Degenerate += degenerate;
+  counts.Transparent += transparent;
+  counts.OutsideView += outside;
+  return !this->Vertices.empty();
+}
+
+//------------------------------------------------------------------------------
+// The exact method's fragments integrate the pixel ray through their cell:
+// see glsl/ptExactFS.glsl.
+vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh,
+  const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner)
+{
+  renWin->GetState()->vtkglDisable(GL_DEPTH_TEST);
+  if (this->GeometryBuiltFrom != mesh.WorldBuiltFrom || !this->Uploaded)
+  {
+    this->UploadCells(renWin, mesh);
+  }
+  if (this->TransferBuiltFrom != mesh.ColorsBuiltFrom)
+  {
+    this->UploadTransferFunction(renWin, mesh);
+  }
+  vtkShaderProgram* program =
+    ABuffer::ReadyProgram(renWin, ptExactVS, ptExactFS, abuffer != nullptr);
+  if (!program)
+  {
+    vtkErrorWithObjectMacro(owner, "Could not compile the exact method's shaders.");
+    return nullptr;
+  }
+  this->SetCameraUniforms(program, frame);
+
+  program->SetUniformi("tfCount", static_cast<int>(this->TransferScalars.size()));
+  program->SetUniformf("unitDistance", static_cast<float>(mesh.Transfer.GetUnitDistance()));
+  program->SetUniformi("opacityModel", this->LinearTau ? 1 : 0);
+  program->SetUniformf("maximumOpacity", static_cast<float>(TransferFunction::MaximumOpacity));
+
+  this->CellDataTexture->Activate();
+  program->SetUniformi("tetData", this->CellDataTexture->GetTextureUnit());
+  this->TransferScalarTexture->Activate();
+  program->SetUniformi("tfScalars", this->TransferScalarTexture->GetTextureUnit());
+  this->TransferValueTexture->Activate();
+  program->SetUniformi("tfValues", this->TransferValueTexture->GetTextureUnit());
+  this->SceneDepth = sceneDepth;
+  this->SceneDepth->Activate();
+  program->SetUniformi("sceneDepth", this->SceneDepth->GetTextureUnit());
+
+  if (abuffer)
+  {
+    abuffer->SetUniforms(program);
+  }
+  return program;
+}
+
+//------------------------------------------------------------------------------
+// Mesh data, once per mesh and model matrix: per cell its centroid
+// relative to the mesh centre, and its planes and scalar gradient relative
+// to the centroid (single precision stays accurate for thin cells).
+void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh)
+{
+  const vtkIdType numPoints = mesh.GetNumberOfPoints();
+  const vtkIdType numTets = mesh.GetNumberOfCells();
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], mesh.World[3 * i + k]);
+      hi[k] = std::max(hi[k], mesh.World[3 * i + k]);
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Center[k] = numPoints > 0 ? 0.5 * (lo[k] + hi[k]) : 0.0;
+  }
+  this->CellData.assign(24 * static_cast<std::size_t>(numTets), 0.0f);
+  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
+    double p[4][3], sv[4];
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      // The cell's centroid (rounded to float, as the shader sees it) is
+      // the origin of its planes and gradient: the shader's distances to
+      // the planes are then small numbers with all their digits.
+      const vtkIdType* pts = &mesh.TetPoints[4 * c];
+      float centroid[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        double sum = 0.0;
+        for (int v = 0; v < 4; ++v)
+        {
+          sum += mesh.World[3 * pts[v] + k];
+        }
+        centroid[k] = static_cast<float>(0.25 * sum - this->Center[k]);
+      }
+      for (int v = 0; v < 4; ++v)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k] - centroid[k];
+        }
+        sv[v] = mesh.Scalars[pts[v]];
+      }
+      TetraGeometry g;
+      if (ComputeTetraGeometry(p, sv, g))
+      {
+        float* out = &this->CellData[24 * static_cast<std::size_t>(c)];
+        std::copy(&g.Planes[0][0], &g.Planes[0][0] + 16, out);
+        std::copy(g.Gradient, g.Gradient + 4, out + 16);
+        std::copy(centroid, centroid + 3, out + 20);
+      }
+    }
+  });
+  this->CellDataBuffer->Upload(this->CellData, vtkOpenGLBufferObject::TextureBuffer);
+  this->CellDataTexture->SetContext(renWin);
+  this->CellDataTexture->CreateTextureBuffer(
+    static_cast<unsigned int>(6 * numTets), 4, VTK_FLOAT, this->CellDataBuffer);
+  this->GeometryBuiltFrom = mesh.WorldBuiltFrom;
+  this->Uploaded = true;
+}
+
+// The transfer function's control points, where the reference splits its
+// segments too (TransferFunction::LinearPieceBreaks), with colour and
+// clamped opacity evaluated there: exactly piecewise linear between
+// consecutive points. (Under VTK's opacity model an opacity of 1 is
+// infinite extinction; the clamp keeps it finite, as the reference does.)
+void ExactPass::UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh)
+{
+  const TransferFunction& tf = mesh.Transfer;
+  const std::vector<double> nodes = tf.LinearPieceBreaks();
+  this->TransferScalars.clear();
+  this->TransferValues.clear();
+  for (double x : nodes)
+  {
+    double rgb[3];
+    tf.Color(x, rgb);
+    this->TransferScalars.push_back(static_cast<float>(x));
+    this->TransferValues.push_back(static_cast<float>(rgb[0]));
+    this->TransferValues.push_back(static_cast<float>(rgb[1]));
+    this->TransferValues.push_back(static_cast<float>(rgb[2]));
+    this->TransferValues.push_back(static_cast<float>(tf.ClampedOpacity(x)));
+  }
+  this->TransferScalarBuffer->Upload(this->TransferScalars, vtkOpenGLBufferObject::TextureBuffer);
+  this->TransferScalarTexture->SetContext(renWin);
+  this->TransferScalarTexture->CreateTextureBuffer(static_cast<unsigned int>(nodes.size()), 1,
+    VTK_FLOAT, this->TransferScalarBuffer);
+  this->TransferValueBuffer->Upload(this->TransferValues, vtkOpenGLBufferObject::TextureBuffer);
+  this->TransferValueTexture->SetContext(renWin);
+  this->TransferValueTexture->CreateTextureBuffer(static_cast<unsigned int>(nodes.size()), 4,
+    VTK_FLOAT, this->TransferValueBuffer);
+  this->TransferBuiltFrom = mesh.ColorsBuiltFrom;
+}
+
+// The camera, relative to the mesh centre.
+void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame)
+{
+  const ViewTransform& view = frame.View;
+  double shift[16] = { 1, 0, 0, this->Center[0], 0, 1, 0, this->Center[1], 0, 0, 1, this->Center[2],
+    0, 0, 0, 1 };
+  double worldToClip[16], clipToWorld[16];
+  vtkMatrix4x4::Multiply4x4(view.GetWorldToClip(), shift, worldToClip);
+  vtkMatrix4x4::Invert(worldToClip, clipToWorld);
+  float clipToWorldGL[16];
+  ToColumnMajor(clipToWorld, clipToWorldGL);
+  program->SetUniformMatrix4x4("clipToWorld", clipToWorldGL);
+
+  vtkCamera* cam = frame.Camera;
+  double position[3], dop[3], range[2];
+  cam->GetPosition(position);
+  cam->GetDirectionOfProjection(dop);
+  cam->GetClippingRange(range);
+  // Each fragment's own ray, as a matrix applied to (NDC x, NDC y, 1): the
+  // near-plane point unprojects to h = x C0 + y C1 + (C3 - C2) (C: columns
+  // of clipToWorld). Under perspective the direction from the eye,
+  // h.xyz - eye h.w, is linear in (x, y, 1); under parallel projection the
+  // ray's origin h.xyz / h.w is (h.w is constant). Computed in double.
+  {
+    const bool parallel = cam->GetParallelProjection() != 0;
+    const double eyeRel[3] = { position[0] - this->Center[0], position[1] - this->Center[1],
+      position[2] - this->Center[2] };
+    double column[3][4];
+    for (int r = 0; r < 4; ++r)
+    {
+      column[0][r] = clipToWorld[4 * r + 0];
+      column[1][r] = clipToWorld[4 * r + 1];
+      column[2][r] = clipToWorld[4 * r + 3] - clipToWorld[4 * r + 2];
+    }
+    double ray[3][3];
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ray[c][k] = parallel ? column[c][k] / column[2][3] : column[c][k] - eyeRel[k] * column[c][3];
+      }
+    }
+    // The direction must point away from the eye (h.w's sign is the inverse's choice).
+    const double sign = (!parallel && vtkMath::Dot(ray[2], dop) < 0.0) ? -1.0 : 1.0;
+    float rayGL[9];
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        rayGL[3 * c + k] = static_cast<float>(sign * ray[c][k]);
+      }
+    }
+    program->SetUniformMatrix3x3("pixelRay", rayGL);
+  }
+  const float eyeRelative[3] = { static_cast<float>(position[0] - this->Center[0]),
+    static_cast<float>(position[1] - this->Center[1]),
+    static_cast<float>(position[2] - this->Center[2]) };
+  const float viewDirection[3] = { static_cast<float>(dop[0]), static_cast<float>(dop[1]),
+    static_cast<float>(dop[2]) };
+  program->SetUniform3f("eye", eyeRelative);
+  program->SetUniform3f("viewDirection", viewDirection);
+  program->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
+  program->SetUniformf("nearDistance", static_cast<float>(range[0]));
+  const float viewport[4] = { 0.0f, 0.0f, static_cast<float>(frame.Size[0]),
+    static_cast<float>(frame.Size[1]) };
+  program->SetUniform4f("viewport", viewport);
+}
+
+void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
+{
+  this->VertexBuffer->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  this->VAO->Bind();
+  if (this->AttributesBoundFor != program)
+  {
+    this->VAO->ReleaseGraphicsResources();
+    this->VAO->Bind();
+    const int stride = ExactVertexFloats * sizeof(float);
+    this->VAO->AddAttributeArray(
+      program, this->VertexBuffer, "clipPosition", 0, stride, VTK_FLOAT, 4, false);
+    this->VAO->AddAttributeArray(program, this->VertexBuffer, "cellIndex", 4 * sizeof(float),
+      stride, VTK_FLOAT, 1, false);
+    this->AttributesBoundFor = program;
+  }
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Vertices.size() / ExactVertexFloats));
+  this->VAO->Release();
+}
+
+void ExactPass::End()
+{
+  this->SceneDepth->Deactivate();
+  this->SceneDepth = nullptr;
+  this->TransferValueTexture->Deactivate();
+  this->TransferScalarTexture->Deactivate();
+  this->CellDataTexture->Deactivate();
+}
+
+void ExactPass::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->VAO->ReleaseGraphicsResources();
+  this->AttributesBoundFor = nullptr;
+  this->VertexBuffer->ReleaseGraphicsResources();
+  this->CellDataBuffer->ReleaseGraphicsResources();
+  this->CellDataTexture->ReleaseGraphicsResources(window);
+  this->TransferScalarBuffer->ReleaseGraphicsResources();
+  this->TransferScalarTexture->ReleaseGraphicsResources(window);
+  this->TransferValueBuffer->ReleaseGraphicsResources();
+  this->TransferValueTexture->ReleaseGraphicsResources(window);
+  this->Uploaded = false;
+  this->TransferBuiltFrom = 0;
+}
+
+} // namespace pt

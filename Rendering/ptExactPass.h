@@ -1,0 +1,87 @@
+/**
+ * @file ptExactPass.h
+ * @brief The EXACT method's drawing: every fragment of a cell's projection
+ * integrates its own pixel ray through that cell (glsl/ptExactFS.glsl).
+ *
+ * Once per mesh and model matrix the cells' planes and scalar gradients
+ * (ptTetraGeometry) go to a texture buffer, once per transfer function its
+ * control points (pt::TransferFunction::LinearPieceBreaks); ProjectPoints
+ * takes the points to clip coordinates and pixels once a frame; MakeBatch
+ * selects, for a batch of cells, the primitives that give each covered
+ * pixel exactly one fragment (a covering polygon, ptCoveringPolygon, or
+ * the back faces) and packs them as clip position and cell index;
+ * DrawBatch draws them. Internal to the mapper.
+ */
+#ifndef ptExactPass_h
+#define ptExactPass_h
+
+#include "ptCellPass.h"
+
+#include "vtkNew.h"
+
+#include <cstddef>
+#include <vector>
+
+class vtkOpenGLBufferObject;
+class vtkOpenGLVertexArrayObject;
+
+namespace pt
+{
+
+class ExactPass : public CellPass
+{
+public:
+  ExactPass();
+  ~ExactPass() override;
+
+  /// The opacity model the shader integrates with: tau = a / d (true) or VTK's.
+  void SetLinearTau(bool linearTau) { this->LinearTau = linearTau; }
+
+  void ProjectPoints(const MeshCache& mesh, const FrameState& frame) override;
+  vtkShaderProgram* Begin(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh,
+    const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer,
+    vtkObject* owner) override;
+  bool MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last) override;
+  void DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer) override;
+  void End() override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+private:
+  void UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh);
+  void UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh);
+  void SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame);
+
+  bool LinearTau = false;
+
+  // Once per mesh and model matrix, and per transfer function.
+  double Center[3] = { 0, 0, 0 };          // origin of the GPU's coordinates
+  vtkMTimeType GeometryBuiltFrom = 0;      // world points' stamp
+  bool Uploaded = false;
+  std::vector<float> CellData;             // 6 vec4 per cell: ptTetraGeometry about the centroid, centroid
+  vtkMTimeType TransferBuiltFrom = 0;
+  std::vector<float> TransferScalars;      // union of control points
+  std::vector<float> TransferValues;       // r, g, b, opacity at each
+  // Per frame, per point (ProjectPoints).
+  std::vector<double> Clip;                // clip coordinates
+  std::vector<double> Pixel;               // window position
+  std::vector<unsigned char> Coverable;    // usable in a covering polygon
+  std::vector<unsigned char> Outcode;      // frustum planes it lies outside of
+  // Per batch.
+  std::vector<std::size_t> Offsets;        // per slot: first vertex
+  std::vector<float> Vertices;             // clip position and cell (exact below 2^24)
+
+  vtkTextureObject* SceneDepth = nullptr; // between Begin and End
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+  vtkShaderProgram* AttributesBoundFor = nullptr;
+  vtkNew<vtkOpenGLBufferObject> VertexBuffer;
+  vtkNew<vtkOpenGLBufferObject> CellDataBuffer;
+  vtkNew<vtkTextureObject> CellDataTexture;
+  vtkNew<vtkOpenGLBufferObject> TransferScalarBuffer;
+  vtkNew<vtkTextureObject> TransferScalarTexture;
+  vtkNew<vtkOpenGLBufferObject> TransferValueBuffer;
+  vtkNew<vtkTextureObject> TransferValueTexture;
+};
+
+} // namespace pt
+
+#endif

@@ -1,0 +1,29 @@
+#include "ptFrameState.h"
+
+#include "ptViewpoint.h"
+
+#include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
+#include "vtkRenderer.h"
+
+namespace pt
+{
+
+// Section 2.3: the renderer's camera as a world -> clip transform, with the
+// eye as a point (perspective) or the direction towards the viewer (parallel).
+FrameState::FrameState(vtkRenderer* ren)
+  : Camera(ren->GetActiveCamera())
+{
+  ren->GetTiledSizeAndOrigin(&this->Size[0], &this->Size[1], &this->Origin[0], &this->Origin[1]);
+  const double aspect =
+    this->Size[1] > 0 ? static_cast<double>(this->Size[0]) / this->Size[1] : 1.0;
+  double worldToClip[16];
+  vtkMatrix4x4::DeepCopy(
+    worldToClip, this->Camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  this->View.SetWorldToClip(worldToClip);
+  double eye[4];
+  ViewpointInDataCoordinates(this->Camera, nullptr, eye); // world coordinates: no model transform
+  this->View.SetEye(eye);
+}
+
+} // namespace pt

@@ -1,0 +1,62 @@
+/**
+ * @file ptFrameState.h
+ * @brief What one vtkPTVolumeMapper::Render knows about its frame, computed once.
+ *
+ * The camera's view transform (section 2.3), the renderer's tiled viewport,
+ * the visibility order and whether it is drawn through the A-buffer, and
+ * the counts of the cells the passes skip or draw. The mapper makes one at
+ * the start of a frame and hands it to each stage (see ptCellPass.h), which
+ * reads the view and adds to the counts instead of asking the renderer
+ * again. Internal to the mapper: not installed, not wrapped.
+ */
+#ifndef ptFrameState_h
+#define ptFrameState_h
+
+#include "ptViewTransform.h"
+
+#include "vtkType.h" // For vtkIdType
+
+class vtkCamera;
+class vtkRenderer;
+
+namespace pt
+{
+
+/// The counts of the frame's cells, as GetNumberOf... report them.
+struct CellCounts
+{
+  vtkIdType TrianglesDrawn = 0;
+  vtkIdType BehindEye = 0;
+  vtkIdType Transparent = 0;
+  vtkIdType OutsideView = 0;
+  vtkIdType Degenerate = 0;
+};
+
+struct FrameState
+{
+  /// Section 2.3: the renderer's camera and viewport for this frame.
+  explicit FrameState(vtkRenderer* ren);
+
+  vtkCamera* Camera = nullptr;
+  /// World -> clip with the eye as a point (perspective) or the direction
+  /// towards the viewer (parallel): what classification tests faces against.
+  ViewTransform View;
+  int Size[2] = { 0, 0 };   // the renderer's tiled size, in pixels
+  int Origin[2] = { 0, 0 }; // its lower left corner in the window
+
+  /// The visibility order: back to front, NumberOfCells slots.
+  const vtkIdType* Order = nullptr;
+  vtkIdType NumberOfCells = 0;
+  /// Every fragment goes to the A-buffer, no cell order needed (the sort's
+  /// order is then only the fallback's).
+  bool OrderIndependent = false;
+
+  /// Counts of the last drawing of the cells (each drawing starts again).
+  CellCounts Counts;
+  /// Seconds spent making batches, over all drawings (the decompose stage).
+  double BatchTime = 0.0;
+};
+
+} // namespace pt
+
+#endif
