@@ -197,12 +197,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastDecomposeTime += frame.BatchTime;
   this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime;
 
-  const pt::CellCounts& counts = frame.Counts;
-  this->NumberOfTrianglesDrawn = counts.TrianglesDrawn;
-  this->NumberOfCellsBehindEye = counts.BehindEye;
-  this->NumberOfTransparentCells = counts.Transparent;
-  this->NumberOfCellsOutsideView = counts.OutsideView;
-  this->NumberOfDegenerateCells = counts.Degenerate;
+  this->SetCellCounts(frame.Counts);
 
   total->StopTimer();
   this->LastRenderTime = total->GetElapsedTime();
@@ -515,6 +510,7 @@ bool vtkPTVolumeMapper::DrawCells(
   auto draw = [&](const pt::ABuffer* abuffer) {
     return pass.Draw(renWin, impl.Mesh, frame, impl.Target.GetSceneDepth(), abuffer, this,
       [&](vtkShaderProgram* program, double fraction) {
+        this->SetCellCounts(frame.Counts); // as far as the drawing got, for observers
         return this->ContinueFrame(renWin, program, fraction);
       });
   };
@@ -595,6 +591,16 @@ bool vtkPTVolumeMapper::ContinueFrame(
     this->LastRenderAborted = true;
   }
   return !abort;
+}
+
+// The counts GetNumberOf... report.
+void vtkPTVolumeMapper::SetCellCounts(const pt::CellCounts& counts)
+{
+  this->NumberOfTrianglesDrawn = counts.TrianglesDrawn;
+  this->NumberOfCellsBehindEye = counts.BehindEye;
+  this->NumberOfTransparentCells = counts.Transparent;
+  this->NumberOfCellsOutsideView = counts.OutsideView;
+  this->NumberOfDegenerateCells = counts.Degenerate;
 }
 
 vtkImageData* vtkPTVolumeMapper::GetLastVolumeImage()

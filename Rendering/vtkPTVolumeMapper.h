@@ -59,6 +59,7 @@ class vtkVisibilitySort;
 namespace pt
 {
 class CellPass;
+struct CellCounts;
 struct FrameState;
 }
 
@@ -317,6 +318,7 @@ protected:
   bool DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::FrameState& frame);
   bool DrawCells(vtkOpenGLRenderWindow* renWin, pt::CellPass& pass, pt::FrameState& frame);
   bool ContinueFrame(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction);
+  void SetCellCounts(const pt::CellCounts& counts);
 
 private:
   vtkPTVolumeMapper(const vtkPTVolumeMapper&) = delete;
