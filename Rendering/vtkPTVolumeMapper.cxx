@@ -6,10 +6,8 @@
 #include "ptFrameState.h"
 #include "ptMeshCache.h"
 #include "ptRenderTarget.h"
+#include "ptTetrahedralMesh.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
-#include "vtkCellDataToPointData.h"
 #include "vtkDataArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -25,7 +23,6 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -261,37 +258,20 @@ bool vtkPTVolumeMapper::UpdateMesh()
                                    "Cell Data to Point Data) or turn CellScalarsToPoints on.");
       return false;
     }
-    // Average the cell array to the points, on a shallow copy: the input is
-    // never modified.
-    vtkSmartPointer<vtkDataSet> copy = vtk::TakeSmartPointer(input->NewInstance());
-    copy->ShallowCopy(input);
-    copy->GetPointData()->Initialize();
-    copy->GetCellData()->Initialize();
-    copy->GetCellData()->AddArray(scalars);
-    vtkNew<vtkCellDataToPointData> toPoints;
-    toPoints->SetInputData(copy);
-    toPoints->Update();
-    pointSource = toPoints->GetOutput();
-    scalars = pointSource->GetPointData()->GetArray(scalars->GetName());
-    if (!scalars)
+    // Averaged to the points on a shallow copy: the input is never modified.
+    pointSource = pt::AverageCellScalarsToPoints(input, scalars);
+    if (!pointSource)
     {
       vtkErrorMacro("Averaging the cell scalars to the points failed.");
       return false;
     }
+    scalars = pointSource->GetPointData()->GetArray(0);
   }
 
   // Tetrahedra: pass through, or split.
-  vtkUnstructuredGrid* ug = vtkUnstructuredGrid::SafeDownCast(pointSource);
-  bool allTetrahedra = false;
-  if (ug)
+  if (pt::IsAllTetrahedra(pointSource) && vtkUnstructuredGrid::SafeDownCast(pointSource))
   {
-    vtkUnsignedCharArray* types = ug->GetDistinctCellTypesArray();
-    allTetrahedra = ug->GetNumberOfCells() == 0 ||
-      (types && types->GetNumberOfTuples() == 1 && types->GetValue(0) == VTK_TETRA);
-  }
-  if (allTetrahedra)
-  {
-    mesh.Tetrahedra = ug;
+    mesh.Tetrahedra = vtkUnstructuredGrid::SafeDownCast(pointSource);
   }
   else
   {
@@ -307,47 +287,24 @@ bool vtkPTVolumeMapper::UpdateMesh()
     }
   }
 
-  vtkUnstructuredGrid* tets = mesh.Tetrahedra;
-  const vtkIdType numTets = tets->GetNumberOfCells();
-  mesh.TetPoints.resize(4 * static_cast<std::size_t>(numTets));
-  vtkCellArray* cells = tets->GetCells();
+  // The point ids and the scalars, checked (ptTetrahedralMesh.h): a file
+  // with a point id out of range or a scalar array shorter than the points
+  // is refused here, never read out of bounds.
+  const pt::TetrahedraCheck check = pt::CopyTetrahedra(mesh.Tetrahedra, mesh.TetPoints);
+  if (!check)
   {
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < numTets; ++c)
-    {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      cells->GetCellAtId(c, npts, pts, ids);
-      if (npts != 4)
-      {
-        vtkErrorMacro("Cell " << c << " of the tetrahedral mesh has " << npts << " points.");
-        mesh.Tetrahedra = nullptr;
-        return false;
-      }
-      std::copy(pts, pts + 4, mesh.TetPoints.begin() + 4 * c);
-    }
+    vtkErrorMacro("The input cannot be rendered: " << check.Describe() << ".");
+    mesh.Tetrahedra = nullptr;
+    return false;
   }
-
-  const vtkIdType numPoints = tets->GetNumberOfPoints();
-  mesh.Scalars.resize(static_cast<std::size_t>(numPoints));
-  const bool magnitude = this->VectorMode == MAGNITUDE && numComponents > 1;
-  const int component = std::min(this->VectorComponent, numComponents - 1);
-  for (vtkIdType i = 0; i < numPoints; ++i)
+  const bool magnitude = this->VectorMode == MAGNITUDE;
+  const std::string problem = pt::CopyScalars(scalars, magnitude ? 0 : this->VectorComponent,
+    magnitude, mesh.Tetrahedra->GetNumberOfPoints(), mesh.Scalars);
+  if (!problem.empty())
   {
-    if (magnitude)
-    {
-      double sum = 0;
-      for (int k = 0; k < numComponents; ++k)
-      {
-        const double v = scalars->GetComponent(i, k);
-        sum += v * v;
-      }
-      mesh.Scalars[i] = std::sqrt(sum);
-    }
-    else
-    {
-      mesh.Scalars[i] = scalars->GetComponent(i, component);
-    }
+    vtkErrorMacro("Scalars: " << problem << ".");
+    mesh.Tetrahedra = nullptr;
+    return false;
   }
 
   mesh.MeshInput = input;

@@ -163,6 +163,42 @@ int main()
   EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("unit distance") != std::string::npos);
   scene.Property->SetScalarOpacityUnitDistance(2.0);
 
+  // A point id out of range (the XML reader and ParaView load such files):
+  // refused with an error naming the cell, never read out of bounds (it was
+  // a heap-buffer-overflow in the colour pass). Both methods.
+  {
+    vtkNew<vtkUnstructuredGrid> corrupt;
+    corrupt->DeepCopy(tets);
+    const vtkIdType bad[4] = { 0, 1, 2, tets->GetNumberOfPoints() + 1000 };
+    corrupt->ReplaceCell(7, 4, bad);
+    for (int method : { vtkPTVolumeMapper::CLASSIC, vtkPTVolumeMapper::EXACT })
+    {
+      scene.Mapper->SetMethod(method);
+      scene.Render(corrupt);
+      std::printf("point id out of range: %s\n", scene.Log.LastMessage.c_str());
+      EXPECT(scene.Log.Count >= 1 &&
+        scene.Log.LastMessage.find("tetrahedron 7 does not have 4 point ids") != std::string::npos);
+      EXPECT(scene.Mapper->GetNumberOfTrianglesDrawn() == 0);
+    }
+    scene.Mapper->SetMethodToClassic();
+  }
+
+  // A scalar array with fewer values than points: refused, not read past its end.
+  {
+    vtkNew<vtkUnstructuredGrid> shortScalars;
+    shortScalars->ShallowCopy(tets);
+    vtkNew<vtkFloatArray> values;
+    values->SetName("RTData");
+    values->SetNumberOfTuples(tets->GetNumberOfPoints() / 2);
+    values->FillValue(100.0f);
+    shortScalars->GetPointData()->Initialize();
+    shortScalars->GetPointData()->SetScalars(values);
+    scene.Render(shortScalars);
+    std::printf("short scalars: %s\n", scene.Log.LastMessage.c_str());
+    EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("values for") != std::string::npos);
+    EXPECT(scene.Mapper->GetNumberOfTrianglesDrawn() == 0);
+  }
+
   // An empty mesh draws nothing and says nothing.
   vtkNew<vtkUnstructuredGrid> empty;
   scene.Render(empty);
