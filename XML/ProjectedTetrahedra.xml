@@ -2,24 +2,28 @@
   <!--
     Projected Tetrahedra (Shirley & Tuchman 1990) in ParaView.
 
-    How the mode gets into "Volume Rendering Mode" (SelectMapper):
-    ParaView's composite representations for unstructured and structured
-    grids hold a "VolumeRepresentation" subproxy (a
+    How the mode gets into the Volume representation's "Select Mapper"
+    (SelectMapper): ParaView's composite representations for unstructured
+    and structured grids hold a "VolumeRepresentation" subproxy (a
     vtkUnstructuredGridVolumeRepresentation). Its SI class registers VTK's
     four mappers in C++; the XML has no element for AddVolumeMapper. The
     Extensions below add to the composite representation:
-      1. a SubProxy "PTVolumeMapper" (our mapper, group "mappers") whose
-         properties are exposed under the panel's "Volume Rendering" section,
-         shown when Representation is Volume and our mode is selected;
-      2. a helper <Property> whose si_class (vtkSIPTVolumeMapperProperty, in
-         Plugin/ServerManager) calls
-         VolumeRepresentation->AddVolumeMapper(mapper_name, PTVolumeMapper)
-         on every process when the representation is created, and whose
-         PTExtendStringListDomain (vtkSMPTExtendStringListDomain) appends
-         mapper_name to the StringListDomain of the exposed SelectMapper
-         property, so the panel's combo box and Python list it.
-    No existing proxy, subproxy or property is redefined (a redefined
-    property would be ignored: the first definition of a name wins).
+      1. a SubProxy "PTVolumeMapper" (our mapper), whose properties are
+         exposed in the panel's existing "Volume Rendering" group (ParaView
+         5.11 puts groups of the same label together under one header),
+         shown only when Representation is Volume and our mode is selected;
+      2. a SubProxy "PTVolumeModeRegistrar" (vtkPTVolumeModeRegistrar, in
+         Plugin/ServerManager) that calls
+         VolumeRepresentation->AddVolumeMapper(mode, PTVolumeMapper);
+      3. a helper <Property> whose PTVolumeModeDomain
+         (vtkSMPTVolumeModeDomain) appends the mode to SelectMapper's list
+         and gives the registrar the mapper and the representation.
+    The mapper and the registrar live on the render and data servers only
+    (volumes always render there): a client without the plugin then never
+    has to create one of our VTK classes, which ParaView answers with
+    abort(). Only the domain runs on the client. No existing proxy,
+    subproxy or property is redefined (a redefined property would be
+    ignored: the first definition of a name wins).
   -->
 
   <!-- ==================================================================== -->
@@ -27,7 +31,7 @@
     <Proxy name="PTVolumeMapper"
            class="vtkPTVolumeMapper"
            label="Projected Tetrahedra (Shirley-Tuchman)"
-           processes="client|renderserver|dataserver">
+           processes="renderserver|dataserver">
       <Documentation short_help="Projected tetrahedra volume mapper.">
         Direct volume rendering of tetrahedral meshes by cell projection
         (Shirley and Tuchman 1990): cells sorted back to front, each
@@ -41,15 +45,17 @@
                          number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="classic" />
-          <Entry value="1" text="exact" />
+          <Entry value="0" text="Classic (1990)" />
+          <Entry value="1" text="Exact" />
         </EnumerationDomain>
         <Documentation>
-          Rendering method. classic: the 1990 paper, step by step (colour and
-          opacity integrated at the thick vertex, interpolated across the
-          triangles). exact: every pixel's ray integrated exactly through
-          every cell, also with the camera inside the mesh and opaque
-          geometry inside cells.
+          Rendering method. Classic (1990): the paper, step by step; colour
+          and opacity are integrated once per tetrahedron at its thick
+          vertex and interpolated across its one to four triangles. Exact:
+          every pixel's ray is integrated exactly through every cell
+          (piecewise-linear transfer functions in closed form), also with
+          the camera inside the mesh and opaque geometry inside cells.
+          Python: display.Method = 'Classic (1990)' or 'Exact' (or 0, 1).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="IntegrationForm"
@@ -62,11 +68,18 @@
           <Entry value="1" text="Linear" />
         </EnumerationDomain>
         <Documentation>
-          Opacity at the thick vertex from its thickness l and the extinction
-          tau0, tau1 at its front and back. Exponential:
+          Classic method only (the exact method integrates in closed form).
+          Opacity at the thick vertex from its thickness l and the
+          extinction tau0, tau1 at its front and back. Exponential:
           alpha = 1 - exp(-l (tau0 + tau1) / 2). Linear:
           alpha = min(1, l (tau0 + tau1) / 2), the paper's cheaper form.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="Method"
+                                   value="0" />
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="OpacityModel"
                          label="Opacity Model"
@@ -75,13 +88,14 @@
                          default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="VTK" />
-          <Entry value="1" text="LinearTau" />
+          <Entry value="1" text="Linear Tau" />
         </EnumerationDomain>
         <Documentation>
-          Meaning of the scalar opacity a(s) and its unit distance d.
-          VTK: extinction tau(s) = -ln(1 - a(s)) / d, as VTK's other volume
-          mappers. LinearTau: tau(s) = a(s) / d, the paper's linear particle
-          density.
+          Meaning of the scalar opacity a(s) of the transfer function and
+          its Scalar Opacity Unit Distance d, for both methods. VTK:
+          extinction tau(s) = -ln(1 - a(s)) / d, as VTK's other volume
+          mappers. Linear Tau: tau(s) = a(s) / d, the paper's linear
+          particle density.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Ordering"
@@ -90,32 +104,151 @@
                          number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="automatic" />
-          <Entry value="1" text="centroid" />
-          <Entry value="2" text="mpvo" />
-          <Entry value="3" text="order-independent" />
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Centroid" />
+          <Entry value="2" text="MPVO" />
+          <Entry value="3" text="Order Independent (A-buffer)" />
         </EnumerationDomain>
         <Documentation>
-          Visibility order of the cells. automatic: MPVO, or the
+          Visibility order of the cells. Automatic: MPVO, or the
           order-independent A-buffer when the mesh is not convex or its
-          order has cycles. centroid: centroid distance, fast and
-          approximate. mpvo: Williams' meshed-polyhedra visibility order,
-          exact for convex acyclic meshes. order-independent: fragments
-          sorted per pixel (OpenGL 4.3), right for any mesh.
+          order has cycles. Centroid: centroid distance, fast and
+          approximate. MPVO: Williams' meshed-polyhedra visibility order,
+          exact for convex acyclic meshes. Order Independent (A-buffer):
+          fragments sorted per pixel (needs OpenGL 4.3), right for any mesh.
+          "Last Ordering Used" says which one drew the last frame.
         </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ABufferMemoryBudget"
+                         label="A-buffer Memory Budget (MiB)"
+                         command="SetABufferMemoryBudget"
+                         number_of_elements="1"
+                         default_values="512">
+        <IntRangeDomain name="range" min="1" max="1048576" />
+        <Documentation>
+          Most GPU memory, in MiB, that the order-independent A-buffer's
+          per-pixel fragment lists may take. A frame that needs more is
+          drawn again in MPVO order, with a warning ("Last Frame Fell Back").
+          Acts where Ordering is Automatic or Order Independent.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="Ordering"
+                                   values="0 3" />
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="CellScalarsToPoints"
                          label="Cell Scalars To Points"
                          command="SetCellScalarsToPoints"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Projected tetrahedra interpolate point scalars. When on, a cell
-          array chosen for colouring is first averaged to the points; when
-          off, cell arrays are refused with an error.
+          Projected tetrahedra interpolate point scalars. On (the default in
+          ParaView, so that colouring by a cell array draws, as with
+          ParaView's own modes): a cell array chosen for colouring is first
+          averaged to the points. Off: cell arrays are refused with an error
+          (the VTK class's default).
         </Documentation>
       </IntVectorProperty>
+
+      <!-- Read-only: what the last frame did (pulled from the first data
+           server process, the one that renders in builtin and client-server
+           sessions; under MPI each rank draws its own piece). -->
+      <IntVectorProperty name="LastOrderingUsed"
+                         label="Last Ordering Used"
+                         command="GetLastOrderingUsed"
+                         information_only="1"
+                         panel_visibility="default">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Centroid" />
+          <Entry value="2" text="MPVO" />
+          <Entry value="3" text="Order Independent (A-buffer)" />
+          <Entry value="4" text="Custom" />
+        </EnumerationDomain>
+        <Documentation>
+          The ordering that drew the last frame (Automatic resolved; MPVO
+          also after a fall-back from the A-buffer).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LastFrameFellBack"
+                         label="Last Frame Fell Back"
+                         command="GetLastFrameFellBack"
+                         information_only="1"
+                         panel_visibility="default">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          On when the last order-independent frame needed more than the
+          A-buffer memory budget and was drawn again in MPVO order.
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="NumberOfTetrahedra"
+                            label="Tetrahedra"
+                            command="GetNumberOfTetrahedra"
+                            information_only="1"
+                            panel_visibility="default">
+        <Documentation>Tetrahedra in the last frame's mesh (this process's piece).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="LastNumberOfCellsInCycles"
+                            label="Cells In Visibility Cycles"
+                            command="GetLastNumberOfCellsInCycles"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <Documentation>
+          Cells in visibility cycles found by the last MPVO traversal (no
+          cell order is right for them; Automatic then uses the A-buffer).
+        </Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="LastSortTime"
+                            label="Sort Time (s)"
+                            command="GetLastSortTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <Documentation>Wall-clock seconds the last frame spent ordering the cells.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastDecomposeTime"
+                            label="Decompose Time (s)"
+                            command="GetLastDecomposeTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <Documentation>
+          Wall-clock seconds the last frame spent classifying and splitting
+          the tetrahedra into triangles.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastDrawTime"
+                            label="Draw Time (s)"
+                            command="GetLastDrawTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <Documentation>Wall-clock seconds the last frame spent drawing.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastRenderTime"
+                            label="Render Time (s)"
+                            command="GetLastRenderTime"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <Documentation>Wall-clock seconds of the whole last frame of the mapper.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+
+    <!-- Server side of the mode's registration: see the comment at the top
+         and Plugin/ServerManager/vtkPTVolumeModeRegistrar.h. -->
+    <Proxy name="PTVolumeModeRegistrar"
+           class="vtkPTVolumeModeRegistrar"
+           processes="renderserver|dataserver">
+      <StringVectorProperty name="ModeName"
+                            command="SetModeName"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="never" />
+      <ProxyProperty name="Mapper"
+                     command="SetMapper"
+                     panel_visibility="never" />
+      <ProxyProperty name="Representation"
+                     command="SetRepresentation"
+                     panel_visibility="never" />
     </Proxy>
   </ProxyGroup>
 
@@ -169,99 +302,132 @@
 
   <!-- ==================================================================== -->
   <ProxyGroup name="representations">
+    <!-- The same additions for unstructured grids and for structured grids
+         (vtkStructuredGridVolumeRepresentation is a
+         vtkUnstructuredGridVolumeRepresentation with the same SI class). -->
     <Extension name="UnstructuredGridRepresentation">
-      <SubProxy>
-        <Proxy name="PTVolumeMapper"
-               proxygroup="mappers"
-               proxyname="PTVolumeMapper" />
-        <ExposedProperties>
-          <PropertyGroup label="Volume Rendering">
-            <Property name="Method" />
-            <Property name="IntegrationForm" />
-            <Property name="OpacityModel" />
-            <Property name="Ordering" />
-            <Property name="CellScalarsToPoints" />
-            <Hints>
-              <PropertyWidgetDecorator type="CompositeDecorator">
-                <Expression type="and">
-                  <PropertyWidgetDecorator type="GenericDecorator"
-                                           mode="visibility"
-                                           property="Representation"
-                                           value="Volume" />
-                  <PropertyWidgetDecorator type="GenericDecorator"
-                                           mode="visibility"
-                                           property="SelectMapper"
-                                           value="Projected Tetrahedra (Shirley-Tuchman)" />
-                </Expression>
-              </PropertyWidgetDecorator>
-            </Hints>
-          </PropertyGroup>
-        </ExposedProperties>
-      </SubProxy>
-      <Property name="PTVolumeMapperRegistration"
-                si_class="vtkSIPTVolumeMapperProperty"
-                mapper_name="Projected Tetrahedra (Shirley-Tuchman)"
-                mapper_subproxy="PTVolumeMapper"
-                representation_subproxy="VolumeRepresentation"
-                is_internal="1"
-                panel_visibility="never">
-        <PTExtendStringListDomain name="extend_select_mapper" property="SelectMapper">
-          <String value="Projected Tetrahedra (Shirley-Tuchman)" />
-        </PTExtendStringListDomain>
-        <Documentation>
-          Adds vtkPTVolumeMapper to the Volume Rendering Mode list
-          (SelectMapper) of the volume representation. Carries no value.
-        </Documentation>
-      </Property>
+        <SubProxy>
+          <Proxy name="PTVolumeMapper"
+                 proxygroup="mappers"
+                 proxyname="PTVolumeMapper" />
+          <ExposedProperties>
+            <!-- The label of ParaView's own group, so that 5.11's panel
+                 shows these under its "Volume Rendering" header, after
+                 Select Mapper. -->
+            <PropertyGroup label="Volume Rendering">
+              <Property name="Method" />
+              <Property name="IntegrationForm" />
+              <Property name="OpacityModel" />
+              <Property name="Ordering" />
+              <Property name="ABufferMemoryBudget" />
+              <Property name="CellScalarsToPoints" />
+              <Property name="LastOrderingUsed" />
+              <Property name="LastFrameFellBack" />
+              <Property name="NumberOfTetrahedra" />
+              <Property name="LastNumberOfCellsInCycles" />
+              <Property name="LastSortTime" />
+              <Property name="LastDecomposeTime" />
+              <Property name="LastDrawTime" />
+              <Property name="LastRenderTime" />
+              <Hints>
+                <PropertyWidgetDecorator type="CompositeDecorator">
+                  <Expression type="and">
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="Representation"
+                                             value="Volume" />
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="SelectMapper"
+                                             value="Projected Tetrahedra (Shirley-Tuchman)" />
+                  </Expression>
+                </PropertyWidgetDecorator>
+              </Hints>
+            </PropertyGroup>
+          </ExposedProperties>
+        </SubProxy>
+        <SubProxy>
+          <Proxy name="PTVolumeModeRegistrar"
+                 proxygroup="mappers"
+                 proxyname="PTVolumeModeRegistrar" />
+        </SubProxy>
+        <Property name="PTVolumeMapperRegistration"
+                  is_internal="1"
+                  panel_visibility="never">
+          <PTVolumeModeDomain name="volume_mode"
+                              property="SelectMapper"
+                              mode="Projected Tetrahedra (Shirley-Tuchman)"
+                              registrar="PTVolumeModeRegistrar"
+                              mapper="PTVolumeMapper"
+                              representation="VolumeRepresentation" />
+          <Documentation>
+            Lists "Projected Tetrahedra (Shirley-Tuchman)" in Select Mapper
+            and connects the mapper to the volume representation. Carries no
+            value.
+          </Documentation>
+        </Property>
     </Extension>
-
-    <!-- vtkStructuredGridVolumeRepresentation is a
-         vtkUnstructuredGridVolumeRepresentation with the same SI class; the
-         same three additions give structured grids the mode. -->
     <Extension name="StructuredGridRepresentation">
-      <SubProxy>
-        <Proxy name="PTVolumeMapper"
-               proxygroup="mappers"
-               proxyname="PTVolumeMapper" />
-        <ExposedProperties>
-          <PropertyGroup label="Volume Rendering">
-            <Property name="Method" />
-            <Property name="IntegrationForm" />
-            <Property name="OpacityModel" />
-            <Property name="Ordering" />
-            <Property name="CellScalarsToPoints" />
-            <Hints>
-              <PropertyWidgetDecorator type="CompositeDecorator">
-                <Expression type="and">
-                  <PropertyWidgetDecorator type="GenericDecorator"
-                                           mode="visibility"
-                                           property="Representation"
-                                           value="Volume" />
-                  <PropertyWidgetDecorator type="GenericDecorator"
-                                           mode="visibility"
-                                           property="SelectMapper"
-                                           value="Projected Tetrahedra (Shirley-Tuchman)" />
-                </Expression>
-              </PropertyWidgetDecorator>
-            </Hints>
-          </PropertyGroup>
-        </ExposedProperties>
-      </SubProxy>
-      <Property name="PTVolumeMapperRegistration"
-                si_class="vtkSIPTVolumeMapperProperty"
-                mapper_name="Projected Tetrahedra (Shirley-Tuchman)"
-                mapper_subproxy="PTVolumeMapper"
-                representation_subproxy="VolumeRepresentation"
-                is_internal="1"
-                panel_visibility="never">
-        <PTExtendStringListDomain name="extend_select_mapper" property="SelectMapper">
-          <String value="Projected Tetrahedra (Shirley-Tuchman)" />
-        </PTExtendStringListDomain>
-        <Documentation>
-          Adds vtkPTVolumeMapper to the Volume Rendering Mode list
-          (SelectMapper) of the volume representation. Carries no value.
-        </Documentation>
-      </Property>
+        <SubProxy>
+          <Proxy name="PTVolumeMapper"
+                 proxygroup="mappers"
+                 proxyname="PTVolumeMapper" />
+          <ExposedProperties>
+            <!-- The label of ParaView's own group, so that 5.11's panel
+                 shows these under its "Volume Rendering" header, after
+                 Select Mapper. -->
+            <PropertyGroup label="Volume Rendering">
+              <Property name="Method" />
+              <Property name="IntegrationForm" />
+              <Property name="OpacityModel" />
+              <Property name="Ordering" />
+              <Property name="ABufferMemoryBudget" />
+              <Property name="CellScalarsToPoints" />
+              <Property name="LastOrderingUsed" />
+              <Property name="LastFrameFellBack" />
+              <Property name="NumberOfTetrahedra" />
+              <Property name="LastNumberOfCellsInCycles" />
+              <Property name="LastSortTime" />
+              <Property name="LastDecomposeTime" />
+              <Property name="LastDrawTime" />
+              <Property name="LastRenderTime" />
+              <Hints>
+                <PropertyWidgetDecorator type="CompositeDecorator">
+                  <Expression type="and">
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="Representation"
+                                             value="Volume" />
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="SelectMapper"
+                                             value="Projected Tetrahedra (Shirley-Tuchman)" />
+                  </Expression>
+                </PropertyWidgetDecorator>
+              </Hints>
+            </PropertyGroup>
+          </ExposedProperties>
+        </SubProxy>
+        <SubProxy>
+          <Proxy name="PTVolumeModeRegistrar"
+                 proxygroup="mappers"
+                 proxyname="PTVolumeModeRegistrar" />
+        </SubProxy>
+        <Property name="PTVolumeMapperRegistration"
+                  is_internal="1"
+                  panel_visibility="never">
+          <PTVolumeModeDomain name="volume_mode"
+                              property="SelectMapper"
+                              mode="Projected Tetrahedra (Shirley-Tuchman)"
+                              registrar="PTVolumeModeRegistrar"
+                              mapper="PTVolumeMapper"
+                              representation="VolumeRepresentation" />
+          <Documentation>
+            Lists "Projected Tetrahedra (Shirley-Tuchman)" in Select Mapper
+            and connects the mapper to the volume representation. Carries no
+            value.
+          </Documentation>
+        </Property>
     </Extension>
   </ProxyGroup>
 </ServerManagerConfiguration>

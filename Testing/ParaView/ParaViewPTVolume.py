@@ -214,11 +214,11 @@ def wavelet_scene(wrapping):
 
     display.SelectMapper = PT_MODE
     check(display.SelectMapper == PT_MODE, "SelectMapper set to our mode")
-    for name, values, default in (("Method", ["classic", "exact"], "classic"),
+    for name, values, default in (("Method", ["Classic (1990)", "Exact"], "Classic (1990)"),
                                   ("IntegrationForm", ["Exponential", "Linear"], "Exponential"),
-                                  ("OpacityModel", ["VTK", "LinearTau"], "VTK"),
-                                  ("Ordering", ["automatic", "centroid", "mpvo", "order-independent"],
-                                   "automatic")):
+                                  ("OpacityModel", ["VTK", "Linear Tau"], "VTK"),
+                                  ("Ordering", ["Automatic", "Centroid", "MPVO",
+                                                "Order Independent (A-buffer)"], "Automatic")):
         prop = display.GetProperty(name)
         check(prop is not None and list(prop.Available) == values,
               "%s exposed with values %s" % (name, values))
@@ -251,11 +251,11 @@ def wavelet_scene(wrapping):
     # --- the mapper's properties reach vtkPTVolumeMapper -------------------------
     # (Linear together with LinearTau is close to Exponential with VTK where the
     # thickness is near the unit distance, so each is changed on its own.)
-    for name, value, getter in (("Method", "exact", "GetMethod"),
+    for name, value, getter in (("Method", "Exact", "GetMethod"),
                                 ("IntegrationForm", "Linear", "GetIntegrationForm"),
-                                ("OpacityModel", "LinearTau", "GetOpacityModel")):
+                                ("OpacityModel", "Linear Tau", "GetOpacityModel")):
         display.SetPropertyWithName(name, value)
-        changed = scene.screenshot(args.name + "_" + value)
+        changed = scene.screenshot(args.name + "_" + value.replace(" ", ""))
         check(getattr(mapper, getter)() == 1, "%s=%s set on the mapper" % (name, value))
         difference = mean_abs_difference(image, changed)
         note("%s=%s: mean difference to the default image %.2f" % (name, value, difference))
