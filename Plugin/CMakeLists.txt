@@ -21,7 +21,23 @@ vtk_module_build(
   HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/ProjectedTetrahedra"
   ENABLE_WRAPPING       ON)
 
+# REQUIRED_ON_SERVER and REQUIRED_ON_CLIENT: the plugin must be loaded on
+# both sides of a client-server session (the client needs the domain that
+# lists the mode, the servers the mapper). ParaView 5.11 acts on them in the
+# GUI only: on connecting, and in Tools > Manage Plugins, it checks both
+# sides (vtkSMPluginManager::FulfillPluginRequirements), loads the server's
+# copy itself when the server knows the plugin but has not loaded it, and
+# otherwise opens the plugin dialog, which says "Must be loaded on server as
+# well". pvpython's LoadPlugin checks nothing (README, "ParaView
+# client-server"; Testing/ParaView/ParaViewPTClientServer.py).
+#
+# XML_DOCUMENTATION stays OFF: it needs Qt's xmlpatterns, which Debian 12's
+# qtchooser names but no installed package provides (qtxmlpatterns5-dev-tools
+# is not in .ci/setup-debian); the XML's <Documentation> is what the panel's
+# tooltips and Python's help() show.
 paraview_add_plugin(ProjectedTetrahedra
+  REQUIRED_ON_SERVER
+  REQUIRED_ON_CLIENT
   VERSION            "${PROJECT_VERSION}"
   MODULES            PT::Filters PT::Rendering PT::ServerManager
   SERVER_MANAGER_XML "${PROJECT_SOURCE_DIR}/XML/ProjectedTetrahedra.xml"
