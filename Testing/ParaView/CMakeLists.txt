@@ -75,3 +75,41 @@ pt_add_pvbatch_test(ParaViewPTBinaryStar RenderingPTBuiltInScene_perspective.png
   ARGS --scene binarystar)
 pt_add_pvbatch_test(ParaViewPTBinaryStarMPI RenderingPTBuiltInScene_perspective.png MPI
   ARGS --scene binarystar)
+
+# ParaViewPTCellData, ParaViewPTPanel: ParaViewPTPanel.py says what each
+# checks (a cell array coloured and drawn with no error; the panel's
+# groups, visibility hints, entries and read-only properties).
+foreach (pt_part IN ITEMS CellData Panel)
+  string(TOLOWER "${pt_part}" pt_part_arg)
+  add_test(NAME "ParaViewPT${pt_part}"
+    COMMAND "${pt_pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPTPanel.py"
+      --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+      -T "${PT_TEST_OUTPUT_DIR}"
+      --part "${pt_part_arg}")
+  set_tests_properties("ParaViewPT${pt_part}" PROPERTIES
+    LABELS "paraview;rendering"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
+    FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
+    TIMEOUT 300)
+endforeach ()
+
+# ParaViewPTClientServer: a pvserver started by the test on a free localhost
+# port and a pvpython client, for the plugin loaded on both sides (renders
+# with our mode), on the server only and on the client only (no crash, the
+# messages ParaView gives). Error lines are expected in the one-side cases,
+# so the script itself judges each side's output.
+find_program(PT_PVSERVER pvserver HINTS "${ParaView_PREFIX_PATH}/bin" DOC "ParaView's pvserver")
+find_program(PT_PVPYTHON pvpython HINTS "${ParaView_PREFIX_PATH}/bin" DOC "ParaView's pvpython")
+if (PT_PVSERVER AND PT_PVPYTHON)
+  add_test(NAME ParaViewPTClientServer
+    COMMAND "${PT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPTClientServer.py"
+      --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+      --pvserver "${PT_PVSERVER}" --pvpython "${PT_PVPYTHON}"
+      -T "${PT_TEST_OUTPUT_DIR}")
+  set_tests_properties(ParaViewPTClientServer PROPERTIES
+    LABELS "paraview;rendering;clientserver"
+    FAIL_REGULAR_EXPRESSION "Traceback"
+    TIMEOUT 600)
+else ()
+  message(STATUS "pvserver or pvpython not found: ParaViewPTClientServer not added")
+endif ()

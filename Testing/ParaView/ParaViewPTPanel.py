@@ -1,0 +1,195 @@
+"""The plugin's mode as a ParaView user meets it, run by pvbatch.
+
+    pvbatch ParaViewPTPanel.py --plugin PLUGIN.so -T TEMPDIR --part celldata|panel
+
+--part celldata: a tetrahedralized Wavelet whose only RTData is a cell
+  array, coloured by it and shown as Volume with our mode, with nothing
+  else set: the volume is drawn (the image is not background) by
+  vtkPTVolumeMapper. ctest fails the run on any error or warning printed
+  (before, the mapper refused cell scalars with an error on every render).
+--part panel: what the properties panel is built from: our properties in
+  the group labelled like ParaView's "Volume Rendering" (5.11's panel puts
+  groups of one label under one header), each one's visibility hints
+  (all: our mode selected; Integration Form: classic only; A-buffer budget:
+  the orderings that may use the A-buffer), the entry texts, numbers still
+  accepted for them, and the read-only properties after a render.
+The mapper's own getters need the build tree's Python package on PYTHONPATH
+(ctest sets it).
+Fails (a Python exception, exit status 1) when a check fails.
+"""
+import argparse
+import os
+
+from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, LoadPlugin,
+                             PointDatatoCellData, Render, SaveScreenshot, Show, Tetrahedralize,
+                             Wavelet)
+
+PT_MODE = "Projected Tetrahedra (Shirley-Tuchman)"
+GROUP = "Volume Rendering"
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--plugin", required=True)
+parser.add_argument("-T", dest="tempdir", required=True)
+parser.add_argument("--part", choices=["celldata", "panel"], required=True)
+args = parser.parse_args()
+
+failures = []
+
+
+def check(condition, message):
+    print(("ok    " if condition else "FAIL  ") + message)
+    if not condition:
+        failures.append(message)
+    return condition
+
+
+def volume(association):
+    """A 16^3 tetrahedralized Wavelet shown as Volume with our mode."""
+    source = Wavelet(WholeExtent=[-8, 7, -8, 7, -8, 7])
+    if association == "CELLS":
+        source = PointDatatoCellData(Input=source)  # RTData is then a cell array only
+    tets = Tetrahedralize(Input=source)
+    view = CreateView("RenderView")
+    view.ViewSize = [300, 300]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    display = Show(tets, view)
+    display.SetRepresentationType("Volume")
+    ColorBy(display, (association, "RTData"))
+    GetColorTransferFunction("RTData").RescaleTransferFunction(37.0, 277.0)
+    display.SelectMapper = PT_MODE
+    Render(view)
+    view.ResetCamera()
+    return view, display
+
+
+def screenshot(view, name):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    path = os.path.join(args.tempdir, name + ".png")
+    SaveScreenshot(path, view, ImageResolution=[300, 300], TransparentBackground=0)
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3]
+    return float((rgb > 3).any(axis=1).mean())
+
+
+def mapper_of(display):
+    """The vtkPTVolumeMapper (its Python wrapping: the build tree's projectedtetra on PYTHONPATH)."""
+    import projectedtetra  # noqa: F401
+
+    return display.SMProxy.GetProperty("Method").GetParent().GetClientSideObject()
+
+
+def cell_data():
+    view, display = volume("CELLS")
+    check(display.ColorArrayName[0] == "CELLS", "coloured by the cell array RTData")
+    check(display.GetPropertyValue("CellScalarsToPoints") == 1,
+          "Cell Scalars To Points is on by default in ParaView")
+    fg = screenshot(view, "ParaViewPTCellData")
+    check(fg > 0.05, "the volume is drawn (%.1f%% of the image is not background)" % (100 * fg))
+    mapper = mapper_of(display)
+    check(mapper.GetNumberOfTetrahedra() == 5 * 15 ** 3,
+          "vtkPTVolumeMapper drew the %d tetrahedra (got %d)"
+          % (5 * 15 ** 3, mapper.GetNumberOfTetrahedra()))
+
+
+def decorators(prop):
+    """(property, value(s)) of the visibility GenericDecorators in a property's hints."""
+    found = []
+    hints = prop.GetHints() if prop is not None else None
+    for i in range(hints.GetNumberOfNestedElements() if hints else 0):
+        e = hints.GetNestedElement(i)
+        if e.GetName() == "PropertyWidgetDecorator" and e.GetAttribute("type") == "GenericDecorator":
+            found.append((e.GetAttribute("property"), e.GetAttribute("value") or e.GetAttribute("values")))
+    return found
+
+
+def panel():
+    view, display = volume("POINTS")
+    proxy = display.SMProxy
+
+    # --- groups: ours has ParaView's label, so the panel shows one header -----
+    groups = {}
+    for i in range(proxy.GetNumberOfPropertyGroups()):
+        group = proxy.GetPropertyGroup(i)
+        for j in range(group.GetNumberOfProperties()):
+            groups.setdefault(proxy.GetPropertyName(group.GetProperty(j)), []).append(group.GetXMLLabel())
+    ours = ["Method", "IntegrationForm", "OpacityModel", "Ordering", "ABufferMemoryBudget",
+            "CellScalarsToPoints", "LastOrderingUsed", "LastFrameFellBack", "NumberOfTetrahedra",
+            "LastNumberOfCellsInCycles", "LastSortTime", "LastDecomposeTime", "LastDrawTime",
+            "LastRenderTime"]
+    check(groups.get("SelectMapper") == [GROUP], "Select Mapper is in ParaView's group '%s'" % GROUP)
+    for name in ours:
+        check(groups.get(name) == [GROUP], "%s in a group labelled '%s' (got %s)"
+              % (name, GROUP, groups.get(name)))
+
+    # --- visibility hints: one per property, where it acts ---------------------
+    check(decorators(proxy.GetProperty("IntegrationForm")) == [("Method", "0")],
+          "Integration Form shown for Method = Classic (0) only")
+    check(decorators(proxy.GetProperty("ABufferMemoryBudget")) == [("Ordering", "0 3")],
+          "A-buffer budget shown for Automatic and Order Independent only")
+    for name in ("Method", "OpacityModel", "Ordering", "CellScalarsToPoints"):
+        check(decorators(proxy.GetProperty(name)) == [], "%s shown for both methods" % name)
+    for name in ours:
+        p = proxy.GetProperty(name)
+        check(p is not None and p.GetPanelVisibility() in ("default", "advanced"),
+              "%s has a widget in the panel (panel_visibility %s)"
+              % (name, p.GetPanelVisibility() if p else None))
+
+    # --- entry texts, and numbers for them --------------------------------------
+    for name, values in (("Method", ["Classic (1990)", "Exact"]),
+                         ("IntegrationForm", ["Exponential", "Linear"]),
+                         ("OpacityModel", ["VTK", "Linear Tau"]),
+                         ("Ordering", ["Automatic", "Centroid", "MPVO",
+                                       "Order Independent (A-buffer)"])):
+        check(list(display.GetProperty(name).Available) == values, "%s offers %s" % (name, values))
+    mapper = mapper_of(display)
+    display.Method = 1
+    check(mapper.GetMethod() == 1 and display.Method == "Exact", "Method = 1 still sets Exact")
+    display.Method = "Classic (1990)"
+    check(mapper.GetMethod() == 0, "Method = 'Classic (1990)' sets the classic method")
+    check(display.ABufferMemoryBudget == 512 and mapper.GetABufferMemoryBudget() == 512,
+          "A-buffer budget exposed, 512 MiB by default")
+    display.ABufferMemoryBudget = 64
+    Render(view)
+    check(mapper.GetABufferMemoryBudget() == 64, "A-buffer budget reaches the mapper")
+
+    # --- read-only properties after a render ----------------------------------
+    display.Ordering = "Centroid"
+    Render(view)
+    display.UpdatePropertyInformation()
+    tets = display.GetPropertyValue("NumberOfTetrahedra")
+    check(tets == mapper.GetNumberOfTetrahedra() and tets > 0, "Tetrahedra: %s" % tets)
+    check(display.GetPropertyValue("LastOrderingUsed") == "Centroid",
+          "Last Ordering Used: %s" % display.GetPropertyValue("LastOrderingUsed"))
+    check(display.GetPropertyValue("LastFrameFellBack") == 0, "Last Frame Fell Back: off")
+    render_time = display.GetPropertyValue("LastRenderTime")
+    check(render_time > 0 and abs(render_time - mapper.GetLastRenderTime()) < 1e-9,
+          "Render Time: %.4f s" % render_time)
+    for name in ("LastSortTime", "LastDecomposeTime", "LastDrawTime"):
+        check(display.GetPropertyValue(name) >= 0, "%s: %.4f s" % (name, display.GetPropertyValue(name)))
+    display.Ordering = "MPVO"
+    Render(view)
+    display.UpdatePropertyInformation()
+    check(display.GetPropertyValue("LastOrderingUsed") == "MPVO", "after MPVO: Last Ordering Used MPVO")
+    check(display.GetPropertyValue("LastNumberOfCellsInCycles") == 0,
+          "the Wavelet's tetrahedra have no visibility cycles")
+
+
+LoadPlugin(args.plugin, remote=False, ns=globals())
+if args.part == "celldata":
+    cell_data()
+else:
+    panel()
+# No sys.exit(): pvbatch would exit() from inside the script, before the
+# session releases its render windows (X error GLXBadContext, status 1).
+if failures:
+    print("%d check(s) failed:" % len(failures))
+    for f in failures:
+        print("  " + f)
+    raise RuntimeError("%d check(s) failed" % len(failures))
+print("all checks passed")
