@@ -35,6 +35,8 @@ import socket
 import subprocess
 import time
 
+from ptparaviewtest import check, finish, screenshot_foreground, volume_view
+
 PT_MODE = "Projected Tetrahedra (Shirley-Tuchman)"
 PLUGIN_NAME = "ProjectedTetrahedra"
 CASES = ("both", "server", "client")
@@ -72,8 +74,7 @@ def plugin_status(side):
 
 
 def run_client():
-    from paraview.simple import (ColorBy, Connect, CreateView, LoadPlugin, Render, SaveScreenshot,
-                                 Show, Tetrahedralize, Wavelet)
+    from paraview.simple import Connect, LoadPlugin, Tetrahedralize, Wavelet
 
     Connect("localhost", args.port)
     if args.client in ("both", "server"):
@@ -86,22 +87,10 @@ def run_client():
     result("plugin_status", message)
 
     tets = Tetrahedralize(Input=Wavelet(WholeExtent=[-8, 7, -8, 7, -8, 7]))
-    view = CreateView("RenderView")
-    view.ViewSize = [300, 300]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.0, 0.0, 0.0]
-    display = Show(tets, view)
-    display.SetRepresentationType("Volume")
-    ColorBy(display, ("POINTS", "RTData"))
-    modes = list(display.GetProperty("SelectMapper").Available)
+    view, display, modes = volume_view(tets, "POINTS", PT_MODE)
     result("listed", int(PT_MODE in modes))
-    display.SelectMapper = PT_MODE
-    Render(view)
-    view.ResetCamera()
     image = os.path.join(args.tempdir, "ParaViewPTClientServer_%s.png" % args.client)
-    SaveScreenshot(image, view, ImageResolution=[300, 300], TransparentBackground=0)
-    result("image", image)
+    result("foreground", screenshot_foreground(view, image))
     result("has_mapper_properties", int(display.GetProperty("LastOrderingUsed") is not None))
     if display.GetProperty("LastOrderingUsed") is not None:
         display.UpdatePropertyInformation()
@@ -112,31 +101,10 @@ def run_client():
 
 # --------------------------------------------------------------------------
 # Driver.
-failures = []
-
-
-def check(condition, message):
-    print(("ok    " if condition else "FAIL  ") + message, flush=True)
-    if not condition:
-        failures.append(message)
-    return condition
-
-
 def free_port():
     with socket.socket() as s:
         s.bind(("localhost", 0))
         return s.getsockname()[1]
-
-
-def foreground_fraction(path):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
-
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3]
-    return float((rgb > 3).any(axis=1).mean())
 
 
 def indent(text, prefix):
@@ -198,8 +166,7 @@ def run_driver():
     check(results.get("listed") == "1", "both: Select Mapper lists '%s'" % PT_MODE)
     check(results.get("requirements_satisfied") == "1",
           "both: ParaView's plugin check is satisfied (status '%s')" % results.get("plugin_status"))
-    image = results.get("image")
-    fg = foreground_fraction(image) if image and os.path.exists(image) else 0.0
+    fg = float(results.get("foreground", "0"))
     check(fg > 0.02, "both: the image shows the volume (%.1f%% not background)" % (100 * fg))
     tets = int(results.get("server_tetrahedra", "0") or 0)
     check(tets > 0, "both: the server's vtkPTVolumeMapper drew %d tetrahedra" % tets)
@@ -227,12 +194,7 @@ def run_driver():
     check(not errors_in(server_out) and not errors_in(client_out),
           "client only: no error printed (ParaView 5.11 falls back to VTK's mode silently)")
 
-    if failures:
-        print("%d check(s) failed:" % len(failures))
-        for f in failures:
-            print("  " + f)
-        raise RuntimeError("%d check(s) failed" % len(failures))
-    print("all checks passed")
+    finish()
 
 
 if args.client:

@@ -20,9 +20,9 @@ Fails (a Python exception, exit status 1) when a check fails.
 import argparse
 import os
 
-from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, LoadPlugin,
-                             PointDatatoCellData, Render, SaveScreenshot, Show, Tetrahedralize,
-                             Wavelet)
+from paraview.simple import (GetColorTransferFunction, LoadPlugin, PointDatatoCellData, Render,
+                             Tetrahedralize, Wavelet)
+from ptparaviewtest import check, finish, screenshot_foreground, volume_view
 
 PT_MODE = "Projected Tetrahedra (Shirley-Tuchman)"
 GROUP = "Volume Rendering"
@@ -33,48 +33,19 @@ parser.add_argument("-T", dest="tempdir", required=True)
 parser.add_argument("--part", choices=["celldata", "panel"], required=True)
 args = parser.parse_args()
 
-failures = []
-
-
-def check(condition, message):
-    print(("ok    " if condition else "FAIL  ") + message)
-    if not condition:
-        failures.append(message)
-    return condition
-
-
 def volume(association):
     """A 16^3 tetrahedralized Wavelet shown as Volume with our mode."""
     source = Wavelet(WholeExtent=[-8, 7, -8, 7, -8, 7])
     if association == "CELLS":
         source = PointDatatoCellData(Input=source)  # RTData is then a cell array only
     tets = Tetrahedralize(Input=source)
-    view = CreateView("RenderView")
-    view.ViewSize = [300, 300]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.0, 0.0, 0.0]
-    display = Show(tets, view)
-    display.SetRepresentationType("Volume")
-    ColorBy(display, (association, "RTData"))
     GetColorTransferFunction("RTData").RescaleTransferFunction(37.0, 277.0)
-    display.SelectMapper = PT_MODE
-    Render(view)
-    view.ResetCamera()
+    view, display, _ = volume_view(tets, association, PT_MODE)
     return view, display
 
 
 def screenshot(view, name):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOImage import vtkPNGReader
-
-    path = os.path.join(args.tempdir, name + ".png")
-    SaveScreenshot(path, view, ImageResolution=[300, 300], TransparentBackground=0)
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3]
-    return float((rgb > 3).any(axis=1).mean())
+    return screenshot_foreground(view, os.path.join(args.tempdir, name + ".png"))
 
 
 def mapper_of(display):
@@ -185,11 +156,4 @@ if args.part == "celldata":
     cell_data()
 else:
     panel()
-# No sys.exit(): pvbatch would exit() from inside the script, before the
-# session releases its render windows (X error GLXBadContext, status 1).
-if failures:
-    print("%d check(s) failed:" % len(failures))
-    for f in failures:
-        print("  " + f)
-    raise RuntimeError("%d check(s) failed" % len(failures))
-print("all checks passed")
+finish()
