@@ -1,6 +1,7 @@
 #include "ptTransferFunction.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
@@ -65,6 +66,29 @@ void TransferFunction::SetOpacityPoints(const std::vector<double>& s, const std:
 {
   this->OpacityS = s;
   this->OpacityValues = a;
+}
+
+void TransferFunction::ToVolumeProperty(vtkVolumeProperty* property, int component) const
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->SetColorSpaceToRGB();
+  color->ClampingOn();
+  for (std::size_t i = 0; i < this->ColorS.size(); ++i)
+  {
+    const auto& rgb = this->ColorValues[i];
+    color->AddRGBPoint(this->ColorS[i], rgb[0], rgb[1], rgb[2]);
+  }
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->ClampingOn();
+  for (std::size_t i = 0; i < this->OpacityS.size(); ++i)
+  {
+    opacity->AddPoint(this->OpacityS[i], this->OpacityValues[i]);
+  }
+  property->SetColor(component, color);
+  property->SetScalarOpacity(component, opacity);
+  property->SetScalarOpacityUnitDistance(component, this->UnitDistance);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOff();
 }
 
 bool TransferFunction::FromVolumeProperty(

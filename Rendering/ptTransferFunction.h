@@ -76,7 +76,17 @@ public:
   std::vector<double> LinearPieceBreaks() const;
 
   const std::vector<double>& GetColorScalars() const { return this->ColorS; }
+  const std::vector<std::array<double, 3>>& GetColorValues() const { return this->ColorValues; }
   const std::vector<double>& GetOpacityScalars() const { return this->OpacityS; }
+  const std::vector<double>& GetOpacityValues() const { return this->OpacityValues; }
+
+  /**
+   * Component `component` of a volume property set to this function: an
+   * RGB vtkColorTransferFunction and a vtkPiecewiseFunction, both clamped,
+   * the unit distance, linear interpolation, no shading (the opacity model
+   * is the mapper's, not the property's).
+   */
+  void ToVolumeProperty(vtkVolumeProperty* property, int component = 0) const;
 
 private:
   std::vector<double> ColorS;

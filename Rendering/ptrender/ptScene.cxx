@@ -176,17 +176,49 @@ int OpacityModelFromName(const std::string& name)
   return -1;
 }
 
-TransferFunction ReadTransferFunction(const std::string& path)
+void SetOpacityModel(TransferFunctionFile& tf, const std::string& name)
+{
+  tf.Function.SetOpacityModel(OpacityModelFromName(name) == vtkPTVolumeMapper::OPACITY_MODEL_LINEAR_TAU
+      ? pt::OpacityModel::LinearTau
+      : pt::OpacityModel::Vtk);
+  tf.HasOpacityModel = true;
+}
+
+namespace
+{
+/// The control points as tf.json lists them, [s, r, g, b] and [s, a].
+void SetControlPoints(pt::TransferFunction& f, const std::vector<std::array<double, 4>>& colors,
+  const std::vector<std::array<double, 2>>& opacities)
+{
+  std::vector<double> cs, os, a;
+  std::vector<std::array<double, 3>> rgb;
+  for (const auto& c : colors)
+  {
+    cs.push_back(c[0]);
+    rgb.push_back({ { c[1], c[2], c[3] } });
+  }
+  for (const auto& o : opacities)
+  {
+    os.push_back(o[0]);
+    a.push_back(o[1]);
+  }
+  f.SetColorPoints(cs, rgb);
+  f.SetOpacityPoints(os, a);
+}
+} // namespace
+
+TransferFunctionFile ReadTransferFunction(const std::string& path)
 {
   const json doc = Parse(path);
-  TransferFunction tf;
-  tf.Color = ControlPoints<4>(doc, path, "color", "[s, r, g, b]");
-  tf.Opacity = ControlPoints<2>(doc, path, "opacity", "[s, a]");
-  tf.UnitDistance = Number(doc, path, "unit_distance");
-  if (!(tf.UnitDistance > 0))
+  TransferFunctionFile tf;
+  SetControlPoints(tf.Function, ControlPoints<4>(doc, path, "color", "[s, r, g, b]"),
+    ControlPoints<2>(doc, path, "opacity", "[s, a]"));
+  const double unitDistance = Number(doc, path, "unit_distance");
+  if (!(unitDistance > 0))
   {
     Fail(path, "unit_distance must be > 0");
   }
+  tf.Function.SetUnitDistance(unitDistance);
   const json& bg = Require(doc, path, "background", "[r, g, b]");
   if (!IsNumberList(bg, 3))
   {
@@ -207,7 +239,7 @@ TransferFunction ReadTransferFunction(const std::string& path)
     {
       Fail(path, "opacity_model must be \"vtk\" or \"linear-tau\"");
     }
-    tf.OpacityModel = model->get<std::string>();
+    SetOpacityModel(tf, model->get<std::string>());
   }
   return tf;
 }
@@ -279,62 +311,44 @@ Camera ReadCamera(const std::string& path)
   return cam;
 }
 
-TransferFunction DefaultTransferFunction(double lo, double hi, double unitDistance)
+TransferFunctionFile DefaultTransferFunction(double lo, double hi, double unitDistance)
 {
   if (!(hi > lo))
   {
     hi = lo + 1;
   }
   const double r = hi - lo;
-  TransferFunction tf;
-  tf.Color = { { { lo, 0.05, 0.08, 0.35 } }, { { lo + 0.5 * r, 1.0, 0.5, 0.05 } },
-    { { hi, 1.0, 1.0, 1.0 } } };
-  tf.Opacity = { { { lo, 0.0 } }, { { lo + 0.05 * r, 0.0 } }, { { hi, 0.6 } } };
-  tf.UnitDistance = unitDistance > 0 ? unitDistance : 1.0;
+  TransferFunctionFile tf;
+  SetControlPoints(tf.Function,
+    { { { lo, 0.05, 0.08, 0.35 } }, { { lo + 0.5 * r, 1.0, 0.5, 0.05 } }, { { hi, 1.0, 1.0, 1.0 } } },
+    { { { lo, 0.0 } }, { { lo + 0.05 * r, 0.0 } }, { { hi, 0.6 } } });
+  tf.Function.SetUnitDistance(unitDistance > 0 ? unitDistance : 1.0);
   tf.Background = { { 0.0, 0.0, 0.0 } };
   return tf;
 }
 
-void ApplyTransferFunction(const TransferFunction& tf, vtkVolumeProperty* property)
+TransferFunctionFile TransferFunctionFromProperty(
+  vtkVolumeProperty* property, const double background[3])
 {
-  vtkNew<vtkColorTransferFunction> color;
-  color->SetColorSpaceToRGB();
-  color->ClampingOn();
-  for (const auto& p : tf.Color)
-  {
-    color->AddRGBPoint(p[0], p[1], p[2], p[3]);
-  }
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->ClampingOn();
-  for (const auto& p : tf.Opacity)
-  {
-    opacity->AddPoint(p[0], p[1]);
-  }
-  property->SetColor(0, color);
-  property->SetScalarOpacity(0, opacity);
-  property->SetScalarOpacityUnitDistance(0, tf.UnitDistance);
-  property->SetInterpolationTypeToLinear();
-  property->ShadeOff();
-}
-
-TransferFunction TransferFunctionFromProperty(vtkVolumeProperty* property, const double background[3])
-{
-  TransferFunction tf;
+  std::vector<std::array<double, 4>> colors;
   vtkColorTransferFunction* color = property->GetRGBTransferFunction(0);
   for (int i = 0; i < color->GetSize(); ++i)
   {
     double node[6]; // x, r, g, b, midpoint, sharpness
     color->GetNodeValue(i, node);
-    tf.Color.push_back({ { node[0], node[1], node[2], node[3] } });
+    colors.push_back({ { node[0], node[1], node[2], node[3] } });
   }
+  std::vector<std::array<double, 2>> opacities;
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
   for (int i = 0; i < opacity->GetSize(); ++i)
   {
     double node[4]; // x, y, midpoint, sharpness
     opacity->GetNodeValue(i, node);
-    tf.Opacity.push_back({ { node[0], node[1] } });
+    opacities.push_back({ { node[0], node[1] } });
   }
-  tf.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+  TransferFunctionFile tf;
+  SetControlPoints(tf.Function, colors, opacities);
+  tf.Function.SetUnitDistance(property->GetScalarOpacityUnitDistance(0));
   tf.Background = { { background[0], background[1], background[2] } };
   return tf;
 }
@@ -356,16 +370,29 @@ std::string DumpKeyPerLine(const ordered_json& doc)
 }
 } // namespace
 
-std::string ToJSON(const TransferFunction& tf)
+std::string ToJSON(const TransferFunctionFile& tf)
 {
   ordered_json doc;
-  doc["color"] = tf.Color;
-  doc["opacity"] = tf.Opacity;
-  doc["unit_distance"] = tf.UnitDistance;
-  doc["background"] = tf.Background;
-  if (!tf.OpacityModel.empty())
+  const pt::TransferFunction& f = tf.Function;
+  std::vector<std::array<double, 4>> colors;
+  for (std::size_t i = 0; i < f.GetColorScalars().size(); ++i)
   {
-    doc["opacity_model"] = tf.OpacityModel;
+    const auto& rgb = f.GetColorValues()[i];
+    colors.push_back({ { f.GetColorScalars()[i], rgb[0], rgb[1], rgb[2] } });
+  }
+  std::vector<std::array<double, 2>> opacities;
+  for (std::size_t i = 0; i < f.GetOpacityScalars().size(); ++i)
+  {
+    opacities.push_back({ { f.GetOpacityScalars()[i], f.GetOpacityValues()[i] } });
+  }
+  doc["color"] = colors;
+  doc["opacity"] = opacities;
+  doc["unit_distance"] = f.GetUnitDistance();
+  doc["background"] = tf.Background;
+  if (tf.HasOpacityModel)
+  {
+    doc["opacity_model"] =
+      f.GetOpacityModel() == pt::OpacityModel::LinearTau ? "linear-tau" : "vtk";
   }
   return DumpKeyPerLine(doc);
 }

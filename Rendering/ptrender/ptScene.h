@@ -11,7 +11,8 @@
 #ifndef ptScene_h
 #define ptScene_h
 
-#include "ptCamera.h" // For pt::Camera
+#include "ptCamera.h"           // For pt::Camera
+#include "ptTransferFunction.h" // For pt::TransferFunction
 
 #include <array>
 #include <stdexcept>
@@ -35,22 +36,23 @@ public:
   int Status;
 };
 
-/// tf.json
-struct TransferFunction
+/**
+ * tf.json: the transfer function itself (pt::TransferFunction: control
+ * points, unit distance, opacity model) and what the file adds to it, the
+ * background and whether it named the opacity model.
+ */
+struct TransferFunctionFile
 {
-  std::vector<std::array<double, 4>> Color; // s, r, g, b
-  std::vector<std::array<double, 2>> Opacity; // s, a
-  double UnitDistance = 1.0;
+  pt::TransferFunction Function;
   std::array<double, 3> Background = { { 0, 0, 0 } };
-  /// "vtk" or "linear-tau"; empty when the file did not say (the default, "vtk").
-  std::string OpacityModel;
+  bool HasOpacityModel = false; ///< the file (or --opacity-model) named one
 };
 
 /// camera.json: pt::Camera (ptCamera.h), with HasClippingRange false when the file gives none.
 using pt::Camera;
 
 /// Reads and validates a tf.json. Throws Error(2, ...).
-TransferFunction ReadTransferFunction(const std::string& path);
+TransferFunctionFile ReadTransferFunction(const std::string& path);
 /// Reads and validates a camera.json. Throws Error(2, ...).
 Camera ReadCamera(const std::string& path);
 
@@ -59,21 +61,21 @@ Camera ReadCamera(const std::string& path);
  * -> white and opacity 0 up to 5% of the range, rising linearly to 0.6 at
  * its top, over the scalar range [lo, hi]; background near-black.
  */
-TransferFunction DefaultTransferFunction(double lo, double hi, double unitDistance);
+TransferFunctionFile DefaultTransferFunction(double lo, double hi, double unitDistance);
 
-/// Colour (vtkColorTransferFunction, RGB, clamped), scalar opacity (clamped) and unit distance.
-void ApplyTransferFunction(const TransferFunction& tf, vtkVolumeProperty* property);
 /// The piecewise linear nodes of a property's colour and scalar opacity (component 0).
-TransferFunction TransferFunctionFromProperty(vtkVolumeProperty* property, const double background[3]);
+TransferFunctionFile TransferFunctionFromProperty(vtkVolumeProperty* property, const double background[3]);
 
 /// JSON text in the scene format (one key per line, trailing newline).
-std::string ToJSON(const TransferFunction& tf);
+std::string ToJSON(const TransferFunctionFile& tf);
 std::string ToJSON(const Camera& camera);
 /// Writes text to a file. Throws Error(2, ...) when it cannot.
 void WriteTextFile(const std::string& path, const std::string& text);
 
 /// "vtk" -> 0 (OPACITY_MODEL_VTK), "linear-tau" -> 1, anything else -1.
 int OpacityModelFromName(const std::string& name);
+/// Sets tf's opacity model to the one named ("vtk" or "linear-tau") and marks it as named.
+void SetOpacityModel(TransferFunctionFile& tf, const std::string& name);
 
 } // namespace ptrender
 

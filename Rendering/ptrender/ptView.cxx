@@ -116,7 +116,7 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
   mesh.Tetrahedra()->GetBounds(bounds);
   if (!opt.TF.empty())
   {
-    ApplyTransferFunction(this->TF, this->Property);
+    this->TF.Function.ToVolumeProperty(this->Property);
   }
   else if (mesh.BuiltIn)
   {
@@ -128,11 +128,11 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
   else
   {
     this->TF = DefaultTransferFunction(mesh.Range[0], mesh.Range[1], Diagonal(bounds) / 20);
-    ApplyTransferFunction(this->TF, this->Property);
+    this->TF.Function.ToVolumeProperty(this->Property);
   }
   if (!opt.OpacityModel.empty())
   {
-    this->TF.OpacityModel = opt.OpacityModel;
+    SetOpacityModel(this->TF, opt.OpacityModel);
   }
 
   vtkPTVolumeMapper* mapper = this->Mapper;
@@ -141,8 +141,9 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
   mapper->SetMethod(opt.Method);
   mapper->SetOrdering(opt.Ordering);
   mapper->SetIntegrationForm(opt.Integration);
-  mapper->SetOpacityModel(
-    OpacityModelFromName(this->TF.OpacityModel.empty() ? "vtk" : this->TF.OpacityModel));
+  mapper->SetOpacityModel(this->TF.Function.GetOpacityModel() == pt::OpacityModel::LinearTau
+      ? vtkPTVolumeMapper::OPACITY_MODEL_LINEAR_TAU
+      : vtkPTVolumeMapper::OPACITY_MODEL_VTK);
   mapper->SynchronizeTimingOn();
   SelectScalars(mapper, mesh.Scalars, opt.Component);
   this->Volume->SetMapper(mapper);

@@ -12,7 +12,7 @@
 #ifndef ptView_h
 #define ptView_h
 
-#include "ptScene.h" // For TransferFunction, Camera
+#include "ptScene.h" // For TransferFunctionFile, Camera
 
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
@@ -34,7 +34,7 @@ struct Options;
 /// tf.json and camera.json as given; read before any work, so that a bad file fails at once.
 struct SceneFiles
 {
-  TransferFunction TF;
+  TransferFunctionFile TF;
   ptrender::Camera Camera;
 };
 /// Reads --tf and --camera (either may be absent). Throws Error(2, ...).
@@ -53,7 +53,7 @@ public:
   /// --save-tf, --save-camera: the transfer function and camera used. Throws Error(2, ...).
   void Save(const Options& options) const;
 
-  TransferFunction TF; ///< as used: the background, the opacity model (--opacity-model applied)
+  TransferFunctionFile TF; ///< as used: the background, the opacity model (--opacity-model applied)
   vtkNew<vtkVolumeProperty> Property;
   vtkNew<vtkPTVolumeMapper> Mapper;
   vtkNew<vtkVolume> Volume;
