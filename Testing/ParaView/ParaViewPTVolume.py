@@ -31,6 +31,7 @@ import os
 
 from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403 (pvbatch test script)
+from ptparaviewtest import check, finish
 
 PT_MODE = "Projected Tetrahedra (Shirley-Tuchman)"
 VTK_MODES = ["Projected tetra", "Z sweep", "Bunyk ray cast", "Resample To Image"]
@@ -49,16 +50,6 @@ parser.add_argument("--threshold", type=float, default=10.0)
 # value (0..255) is bounded too.
 parser.add_argument("--max-mean-difference", type=float, default=1.0)
 args = parser.parse_args()
-
-failures = []
-
-
-def check(condition, message):
-    print(("ok    " if condition else "FAIL  ") + message)
-    if not condition:
-        failures.append(message)
-    return condition
-
 
 def note(message):
     print("      " + message)
@@ -387,11 +378,4 @@ try:
     main()
 except Finished:
     pass
-# No sys.exit(): pvbatch would exit() from inside the script, before the
-# session releases its render windows (X error GLXBadContext, status 1).
-if failures:
-    print("%d check(s) failed:" % len(failures))
-    for f in failures:
-        print("  " + f)
-    raise RuntimeError("%d check(s) failed" % len(failures))
-print("all checks passed")
+finish()  # raises when a check failed (never sys.exit() under pvbatch)

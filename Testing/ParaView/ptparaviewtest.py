@@ -1,4 +1,4 @@
-"""What ParaViewPTPanel.py and ParaViewPTClientServer.py share: checks, the
+"""What the ParaView test scripts (ParaViewPTVolume, ParaViewPTPanel, ParaViewPTClientServer) share: checks, the
 final report, a black-background view, and how much of an image is not
 background."""
 import os
