@@ -1,6 +1,6 @@
-"""What the ParaView test scripts (ParaViewPTVolume, ParaViewPTPanel, ParaViewPTClientServer) share: checks, the
-final report, a black-background view, and how much of an image is not
-background."""
+"""What the ParaView test scripts (ParaViewPTVolume, ParaViewPTPanel,
+ParaViewPTClientServer) share: checks, the final report, a black-background
+view, and how much of an image is not background."""
 import os
 
 failures = []
