@@ -6,7 +6,7 @@ set(classes
 
 # Plain (non-VTK-object) algorithm code: unit tested without a pipeline.
 # The exported ones' headers are installed (not wrapped: not VTK classes);
-# ptCheckerboard.h is vtkPTTetrahedralize's own.
+# ptCheckerboard.h and ptCellSplitter.h are vtkPTTetrahedralize's own.
 set(exported_headers
   ptFaceAdjacency.h
   ptMPVOOrdering.h
@@ -21,5 +21,5 @@ set(sources
 vtk_module_add_module(PT::Filters
   CLASSES         ${classes}
   SOURCES         ${sources}
-  PRIVATE_HEADERS ptCheckerboard.h ${exported_headers})
+  PRIVATE_HEADERS ptCellSplitter.h ptCheckerboard.h ${exported_headers})
 vtk_module_install_headers(FILES ${exported_headers})
