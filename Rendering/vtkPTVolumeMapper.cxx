@@ -8,6 +8,7 @@
 #include "ptRenderTarget.h"
 #include "ptTetrahedralMesh.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -148,7 +149,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // The input: tetrahedra with point scalars (section 2.1), their colours
   // and extinction, their world coordinates; rebuilt only when changed.
-  if (!this->UpdateMesh() || !this->UpdateColors(vol))
+  if (!this->UpdateMesh(vol) || !this->UpdateColors(vol))
   {
     return;
   }
@@ -205,7 +206,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 // Section 2.1: the method works on tetrahedra with point scalars. Anything
 // else is tetrahedralized once per input change; cell scalars are refused or
 // averaged to the points.
-bool vtkPTVolumeMapper::UpdateMesh()
+bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
 {
   pt::MeshCache& mesh = this->Impl->Mesh;
   vtkDataSet* input = this->GetDataSetInput();
@@ -214,10 +215,22 @@ bool vtkPTVolumeMapper::UpdateMesh()
     vtkErrorMacro("No input.");
     return false;
   }
+  // The scalar of a multi-component array: the mapper's choice, or the
+  // colour function's (ParaView's colour menu).
+  int vectorMode = this->VectorMode;
+  int vectorComponent = this->VectorComponent;
+  if (vectorMode == FROM_COLOR_FUNCTION)
+  {
+    vtkVolumeProperty* property = vol ? vol->GetProperty() : nullptr;
+    vtkColorTransferFunction* color = property ? property->GetRGBTransferFunction(0) : nullptr;
+    const bool magnitude = color && color->GetVectorMode() == vtkScalarsToColors::MAGNITUDE;
+    vectorMode = magnitude ? MAGNITUDE : COMPONENT;
+    vectorComponent = color && !magnitude ? std::max(0, color->GetVectorComponent()) : 0;
+  }
   const std::string key = std::to_string(this->ScalarMode) + "|" +
     std::to_string(this->ArrayAccessMode) + "|" + std::to_string(this->ArrayId) + "|" +
-    (this->ArrayName ? this->ArrayName : "") + "|" + std::to_string(this->VectorMode) + "|" +
-    std::to_string(this->VectorComponent) + "|" + std::to_string(this->CellScalarsToPoints);
+    (this->ArrayName ? this->ArrayName : "") + "|" + std::to_string(vectorMode) + "|" +
+    std::to_string(vectorComponent) + "|" + std::to_string(this->CellScalarsToPoints);
   if (mesh.Tetrahedra && mesh.MeshInput == input && mesh.MeshBuiltFrom == input->GetMTime() &&
     mesh.ScalarKey == key)
   {
@@ -239,9 +252,9 @@ bool vtkPTVolumeMapper::UpdateMesh()
     return false;
   }
   const int numComponents = scalars->GetNumberOfComponents();
-  if (this->VectorMode == COMPONENT && this->VectorComponent >= numComponents)
+  if (vectorMode == COMPONENT && vectorComponent >= numComponents)
   {
-    vtkErrorMacro("VectorComponent " << this->VectorComponent << " is out of range: array '"
+    vtkErrorMacro("VectorComponent " << vectorComponent << " is out of range: array '"
                                      << (scalars->GetName() ? scalars->GetName() : "") << "' has "
                                      << numComponents << " component(s).");
     return false;
@@ -297,8 +310,8 @@ bool vtkPTVolumeMapper::UpdateMesh()
     mesh.Tetrahedra = nullptr;
     return false;
   }
-  const bool magnitude = this->VectorMode == MAGNITUDE;
-  const std::string problem = pt::CopyScalars(scalars, magnitude ? 0 : this->VectorComponent,
+  const bool magnitude = vectorMode == MAGNITUDE;
+  const std::string problem = pt::CopyScalars(scalars, magnitude ? 0 : vectorComponent,
     magnitude, mesh.Tetrahedra->GetNumberOfPoints(), mesh.Scalars);
   if (!problem.empty())
   {
@@ -583,7 +596,10 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "OpacityModel: "
      << (this->OpacityModel == OPACITY_MODEL_LINEAR_TAU ? "linear-tau" : "vtk") << "\n";
-  os << indent << "VectorMode: " << (this->VectorMode == MAGNITUDE ? "magnitude" : "component")
+  os << indent << "VectorMode: "
+     << (this->VectorMode == MAGNITUDE
+            ? "magnitude"
+            : (this->VectorMode == FROM_COLOR_FUNCTION ? "from the colour function" : "component"))
      << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   os << indent << "CellScalarsToPoints: " << this->CellScalarsToPoints << "\n";

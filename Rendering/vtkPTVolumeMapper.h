@@ -120,13 +120,22 @@ public:
   vtkSetClampMacro(OpacityModel, int, OPACITY_MODEL_VTK, OPACITY_MODEL_LINEAR_TAU);
   vtkGetMacro(OpacityModel, int);
 
-  /// Which component of a multi-component scalar array: a component, or the magnitude.
+  /**
+   * Which scalar of a multi-component array: COMPONENT (default) takes
+   * VectorComponent, MAGNITUDE the Euclidean norm of the components, and
+   * FROM_COLOR_FUNCTION whatever the volume property's colour transfer
+   * function says (vtkScalarsToColors' VectorMode and VectorComponent: its
+   * MAGNITUDE is the magnitude, anything else its component). ParaView's
+   * colour menu sets the latter (Magnitude, X, Y, Z), so the plugin uses
+   * FROM_COLOR_FUNCTION, as VTK's own projected-tetra mode follows the menu.
+   */
   enum VectorModes
   {
     COMPONENT = 0,
-    MAGNITUDE = 1
+    MAGNITUDE = 1,
+    FROM_COLOR_FUNCTION = 2
   };
-  vtkSetClampMacro(VectorMode, int, COMPONENT, MAGNITUDE);
+  vtkSetClampMacro(VectorMode, int, COMPONENT, FROM_COLOR_FUNCTION);
   vtkGetMacro(VectorMode, int);
   vtkSetClampMacro(VectorComponent, int, 0, VTK_INT_MAX);
   vtkGetMacro(VectorComponent, int);
@@ -312,7 +321,7 @@ protected:
 
   // The stages of Render, in order; the passes they use are internal
   // (ptRenderTarget, ptClassicPass, ptExactPass, ptABuffer).
-  bool UpdateMesh();
+  bool UpdateMesh(vtkVolume* vol);
   bool UpdateColors(vtkVolume* vol);
   bool SortCells(vtkRenderer* ren, vtkVolume* vol, pt::FrameState& frame);
   bool DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::FrameState& frame);

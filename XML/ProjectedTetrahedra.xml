@@ -152,6 +152,18 @@
           (the VTK class's default).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="VectorMode"
+                         command="SetVectorMode"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="never">
+        <Documentation>
+          Which scalar of a multi-component array is rendered. 2 (from the
+          colour function, fixed in ParaView): what the colour menu picks,
+          Magnitude or a component, through the colour map's VectorMode and
+          VectorComponent, as ParaView's own volume modes do.
+        </Documentation>
+      </IntVectorProperty>
 
       <!-- Read-only: what the last frame did (pulled from the first data
            server process, the one that renders in builtin and client-server

@@ -93,6 +93,19 @@ foreach (pt_part IN ITEMS CellData Panel)
     TIMEOUT 300)
 endforeach ()
 
+# ParaViewPTVectorColoring: colouring by a vector array renders what the
+# colour menu picks (Magnitude, a component), as for the same values given
+# as a scalar array.
+add_test(NAME ParaViewPTVectorColoring
+  COMMAND "${pt_pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPTVectorColoring.py"
+    --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+    -T "${PT_TEST_OUTPUT_DIR}")
+set_tests_properties(ParaViewPTVectorColoring PROPERTIES
+  LABELS "paraview;rendering"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
+  FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
+  TIMEOUT 300)
+
 # ParaViewPTClientServer: a pvserver started by the test on a free localhost
 # port and a pvpython client, for the plugin loaded on both sides (renders
 # with our mode), on the server only and on the client only (no crash, the
