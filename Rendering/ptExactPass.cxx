@@ -353,9 +353,18 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
 // clamped opacity evaluated there: exactly piecewise linear between
 // consecutive points. (Under VTK's opacity model an opacity of 1 is
 // infinite extinction; the clamp keeps it finite, as the reference does.)
+//
+// A sampled colour (ParaView's default Diverging map, Lab maps: 4096 nodes,
+// each a split of every segment) is first fitted within ColorFitTolerance
+// per channel (TransferFunction::WithColorWithin), so the cost of a frame
+// does not depend on the colour space. The pixel moves by at most that much:
+// it is the colour weighted by opacities that sum to at most 1.
 void ExactPass::UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh)
 {
-  const TransferFunction& tf = mesh.Transfer;
+  constexpr double ColorFitTolerance = 1.0 / 1024.0; // a quarter of an 8-bit step
+  const TransferFunction tf = mesh.Transfer.IsColorSampled()
+    ? mesh.Transfer.WithColorWithin(ColorFitTolerance)
+    : mesh.Transfer;
   const std::vector<double> nodes = tf.LinearPieceBreaks();
   this->TransferScalars.clear();
   this->TransferValues.clear();

@@ -12,7 +12,6 @@ namespace pt
 {
 namespace
 {
-constexpr int SampleCount = 4096;
 
 // Index i such that s[i] <= x < s[i+1] for x inside (s sorted, size >= 2).
 inline std::size_t Segment(const std::vector<double>& s, double x)
@@ -134,6 +133,7 @@ bool TransferFunction::FromVolumeProperty(
 
   this->ColorS.clear();
   this->ColorValues.clear();
+  this->ColorSampled = false;
   if (property->GetColorChannels(component) == 1)
   {
     vtkPiecewiseFunction* gray = property->GetGrayTransferFunction(component);
@@ -169,6 +169,7 @@ bool TransferFunction::FromVolumeProperty(
         this->ColorS.push_back(range[0] + (range[1] - range[0]) * i / (SampleCount - 1));
         this->ColorValues.push_back({ table[3 * i], table[3 * i + 1], table[3 * i + 2] });
       }
+      this->ColorSampled = true;
     }
   }
   if (this->ColorS.empty())
@@ -177,6 +178,64 @@ bool TransferFunction::FromVolumeProperty(
     this->ColorValues.push_back({ 1.0, 1.0, 1.0 });
   }
   return true;
+}
+
+TransferFunction TransferFunction::WithColorWithin(double tolerance) const
+{
+  TransferFunction fitted = *this;
+  const std::size_t n = this->ColorS.size();
+  if (n < 3)
+  {
+    return fitted;
+  }
+  const auto& xs = this->ColorS;
+  const auto& cs = this->ColorValues;
+  // Does the chord from node i to node j stay within tolerance of every node between?
+  auto chordFits = [&](std::size_t i, std::size_t j) {
+    const double span = xs[j] - xs[i];
+    for (std::size_t k = i + 1; k < j; ++k)
+    {
+      const double t = span > 0.0 ? (xs[k] - xs[i]) / span : 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        if (std::abs(cs[i][c] + t * (cs[j][c] - cs[i][c]) - cs[k][c]) > tolerance)
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  fitted.ColorS.assign(1, xs[0]);
+  fitted.ColorValues.assign(1, cs[0]);
+  std::size_t i = 0;
+  while (i + 1 < n)
+  {
+    // The farthest node the chord from i reaches: doubling, then bisection.
+    std::size_t good = i + 1, step = 1;
+    while (good + step < n && chordFits(i, good + step))
+    {
+      good += step;
+      step *= 2;
+    }
+    std::size_t bad = std::min(n, good + step);
+    while (bad - good > 1)
+    {
+      const std::size_t mid = good + (bad - good) / 2;
+      if (mid < n && chordFits(i, mid))
+      {
+        good = mid;
+      }
+      else
+      {
+        bad = mid;
+      }
+    }
+    fitted.ColorS.push_back(xs[good]);
+    fitted.ColorValues.push_back(cs[good]);
+    i = good;
+  }
+  return fitted;
 }
 
 void TransferFunction::Color(double s, double rgb[3]) const

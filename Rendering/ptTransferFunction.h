@@ -81,6 +81,26 @@ public:
   const std::vector<double>& GetOpacityValues() const { return this->OpacityValues; }
 
   /**
+   * True when FromVolumeProperty sampled the colour (a colour space other
+   * than RGB, as ParaView's default Diverging and Lab maps, or midpoints and
+   * sharpness): SampleCount nodes then stand for a smooth curve.
+   */
+  bool IsColorSampled() const { return this->ColorSampled; }
+  /// The number of nodes a sampled function gets.
+  static constexpr int SampleCount = 4096;
+
+  /**
+   * A copy whose colour keeps only as many of these colour nodes as the
+   * piecewise-linear colour needs to stay within `tolerance` (per channel)
+   * of this one everywhere: the error is largest at a dropped node, where
+   * it is checked. The end nodes are kept; opacity and everything else are
+   * unchanged. Exact integration splits a segment at every colour node
+   * (LinearPieceBreaks), so a sampled colour's 4096 nodes cost as many
+   * pieces; a smooth map needs a few dozen within 1/1024.
+   */
+  TransferFunction WithColorWithin(double tolerance) const;
+
+  /**
    * Component `component` of a volume property set to this function: an
    * RGB vtkColorTransferFunction and a vtkPiecewiseFunction, both clamped,
    * the unit distance, linear interpolation, no shading (the opacity model
@@ -95,6 +115,7 @@ private:
   std::vector<double> OpacityValues;
   double UnitDistance = 1.0;
   OpacityModel Model = OpacityModel::Vtk;
+  bool ColorSampled = false;
 };
 
 } // namespace pt

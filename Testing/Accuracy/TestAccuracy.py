@@ -33,7 +33,8 @@ Every image, and |error| x 10 of each method, is written to DIR/SCENE/ for
 inspection; one line "ACCURACY {json}" per scene summarizes the numbers.
 
 Scenes: builtin, builtin_dense (unit distance / 10: ten times the
-extinction, the transfer function's shape unchanged), builtin_opacity_one
+extinction, the transfer function's shape unchanged), builtin_diverging (its
+colours in the Diverging colour space, ParaView's default), builtin_opacity_one
 (a transfer function that reaches opacity 1 and holds it), builtin_inside (camera
 inside the mesh), builtin_wide (60-degree perspective close up),
 boundary_layer (a box with one layer of cells 1/1000 of the domain thick,
@@ -187,6 +188,16 @@ def builtin_scene(name, size=(256, 256)):
 
 def scene_builtin(args):
     return builtin_scene("builtin")
+
+
+def scene_builtin_diverging(args):
+    # The built-in scene's colour nodes interpolated in the Diverging colour
+    # space, as ParaView's default map is: the reference samples it to 4096
+    # nodes; the exact method fits those within 1/1024 (ptExactPass).
+    scene = builtin_scene("builtin_diverging")
+    scene.prop.GetRGBTransferFunction(0).SetColorSpaceToDiverging()
+    scene.notes.append("colour function in the Diverging colour space (sampled)")
+    return scene
 
 
 def scene_builtin_dense(args):
@@ -378,6 +389,7 @@ def scene_fertility(args):
 SCENES = {
     "builtin": scene_builtin,
     "builtin_dense": scene_builtin_dense,
+    "builtin_diverging": scene_builtin_diverging,
     "builtin_opacity_one": scene_builtin_opacity_one,
     "builtin_inside": scene_builtin_inside,
     "builtin_wide": scene_builtin_wide,

@@ -8,7 +8,10 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -111,6 +114,75 @@ int main()
   for (double s = 10.0; s <= 20.0; s += 0.37)
   {
     PT_NEAR(fromProperty.Opacity(s), opacity->GetValue(s), 2e-3);
+  }
+
+  // A Diverging colour map (ParaView's default, Cool to Warm) is sampled;
+  // fitted within 1/1024 it keeps far fewer nodes, its ends, and stays
+  // within the tolerance of the sampled colour everywhere (checked between
+  // the sampled nodes too), while opacity is untouched.
+  {
+    vtkNew<vtkColorTransferFunction> diverging;
+    diverging->SetColorSpaceToDiverging();
+    diverging->AddRGBPoint(0.0, 0.23, 0.299, 0.754);
+    diverging->AddRGBPoint(100.0, 0.706, 0.016, 0.15);
+    property->SetColor(diverging);
+    property->SetScalarOpacityUnitDistance(1.0);
+    PT_CHECK(fromProperty.FromVolumeProperty(property, 0, error));
+    PT_CHECK(fromProperty.IsColorSampled());
+    PT_CHECK(fromProperty.GetColorScalars().size() ==
+      static_cast<std::size_t>(pt::TransferFunction::SampleCount));
+    const double tolerance = 1.0 / 1024.0;
+    const pt::TransferFunction fitted = fromProperty.WithColorWithin(tolerance);
+    const std::size_t kept = fitted.GetColorScalars().size();
+    std::printf("Cool to Warm: %zu sampled colour nodes fitted to %zu within 1/1024\n",
+      fromProperty.GetColorScalars().size(), kept);
+    PT_CHECK(kept >= 3 && kept <= 128);
+    PT_CHECK(fitted.GetColorScalars().front() == 0.0 && fitted.GetColorScalars().back() == 100.0);
+    double worst = 0.0;
+    for (double x = -5.0; x <= 105.0; x += 0.0123)
+    {
+      double a[3], b[3];
+      fromProperty.Color(x, a);
+      fitted.Color(x, b);
+      for (int c = 0; c < 3; ++c)
+      {
+        worst = std::max(worst, std::abs(a[c] - b[c]));
+      }
+    }
+    std::printf("largest colour difference %.3g (tolerance %.3g)\n", worst, tolerance);
+    PT_CHECK(worst <= tolerance * (1 + 1e-9));
+    PT_CHECK(fitted.GetOpacityScalars() == fromProperty.GetOpacityScalars());
+    // Also against VTK's own colour function between the samples.
+    double vtkWorst = 0.0;
+    for (double x = 0.0; x <= 100.0; x += 0.0123)
+    {
+      double a[3], b[3];
+      diverging->GetColor(x, a);
+      fitted.Color(x, b);
+      for (int c = 0; c < 3; ++c)
+      {
+        vtkWorst = std::max(vtkWorst, std::abs(a[c] - b[c]));
+      }
+    }
+    std::printf("largest difference from vtkColorTransferFunction %.3g\n", vtkWorst);
+    PT_CHECK(vtkWorst <= 2 * tolerance);
+
+    // A linear ramp sampled needs only its two ends; an RGB map is not sampled.
+    pt::TransferFunction ramp;
+    std::vector<double> xs;
+    std::vector<std::array<double, 3>> cs;
+    for (int i = 0; i <= 1000; ++i)
+    {
+      xs.push_back(i);
+      cs.push_back({ { i / 1000.0, 0.5, 1.0 - i / 1000.0 } });
+    }
+    ramp.SetColorPoints(xs, cs);
+    PT_CHECK(ramp.WithColorWithin(tolerance).GetColorScalars().size() == 2);
+    vtkNew<vtkColorTransferFunction> rgbMap;
+    rgbMap->AddRGBPoint(0.0, 0.0, 0.0, 1.0);
+    rgbMap->AddRGBPoint(100.0, 1.0, 0.0, 0.0);
+    property->SetColor(rgbMap);
+    PT_CHECK(fromProperty.FromVolumeProperty(property, 0, error) && !fromProperty.IsColorSampled());
   }
 
   // A bad unit distance is an error, not a silent default.
