@@ -12,7 +12,7 @@ vtkPTVolumeModeRegistrar::~vtkPTVolumeModeRegistrar() = default;
 void vtkPTVolumeModeRegistrar::SetModeName(const char* name)
 {
   this->ModeName = name ? name : "";
-  this->Register();
+  this->AddModeWhenComplete();
 }
 
 void vtkPTVolumeModeRegistrar::SetMapper(vtkObject* mapper)
@@ -23,7 +23,7 @@ void vtkPTVolumeModeRegistrar::SetMapper(vtkObject* mapper)
     vtkErrorMacro("SetMapper: a " << mapper->GetClassName()
                                   << " is not a vtkAbstractVolumeMapper.");
   }
-  this->Register();
+  this->AddModeWhenComplete();
 }
 
 void vtkPTVolumeModeRegistrar::SetRepresentation(vtkObject* representation)
@@ -34,10 +34,10 @@ void vtkPTVolumeModeRegistrar::SetRepresentation(vtkObject* representation)
     vtkErrorMacro("SetRepresentation: a " << representation->GetClassName()
                                           << " is not a vtkUnstructuredGridVolumeRepresentation.");
   }
-  this->Register();
+  this->AddModeWhenComplete();
 }
 
-void vtkPTVolumeModeRegistrar::Register()
+void vtkPTVolumeModeRegistrar::AddModeWhenComplete()
 {
   if (this->ModeName.empty() || !this->Mapper || !this->Representation)
   {

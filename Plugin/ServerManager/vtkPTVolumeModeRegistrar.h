@@ -57,7 +57,8 @@ private:
   vtkPTVolumeModeRegistrar(const vtkPTVolumeModeRegistrar&) = delete;
   void operator=(const vtkPTVolumeModeRegistrar&) = delete;
 
-  void Register();
+  // Adds the mode to the representation once name, mapper and representation are all set.
+  void AddModeWhenComplete();
 
   std::string ModeName;
   // The representation owns the mapper once registered, and both outlive
