@@ -26,6 +26,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace pt
 {
@@ -141,7 +143,11 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
       skip = FLAT_CELL;
       return 0;
     }
-    const float cellIndex = static_cast<float>(cell);
+    // The cell travels as an integer attribute (its bits in the fifth
+    // float): a float holds every integer only below 2^24, and
+    // int(index + 0.5) already rounded odd cells from 2^23 up to their
+    // neighbour.
+    const std::int32_t cellIndex = static_cast<std::int32_t>(cell);
     auto emit = [&](int n, const double* clip) {
       if (out)
       {
@@ -150,7 +156,7 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
         {
           o[k] = static_cast<float>(clip[k]);
         }
-        o[4] = cellIndex;
+        std::memcpy(o + 4, &cellIndex, sizeof(cellIndex));
       }
     };
     if (this->Coverable[pts[0]] && this->Coverable[pts[1]] && this->Coverable[pts[2]] &&
@@ -468,8 +474,17 @@ void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
     const int stride = ExactVertexFloats * sizeof(float);
     this->VAO->AddAttributeArray(
       program, this->VertexBuffer, "clipPosition", 0, stride, VTK_FLOAT, 4, false);
-    this->VAO->AddAttributeArray(program, this->VertexBuffer, "cellIndex", 4 * sizeof(float),
-      stride, VTK_FLOAT, 1, false);
+    // An integer attribute needs glVertexAttribIPointer, which the VAO
+    // class does not issue; set on the bound VAO, it is recorded there.
+    const GLint location =
+      glGetAttribLocation(static_cast<GLuint>(program->GetHandle()), "cellIndex");
+    if (location >= 0)
+    {
+      this->VertexBuffer->Bind();
+      glEnableVertexAttribArray(static_cast<GLuint>(location));
+      glVertexAttribIPointer(static_cast<GLuint>(location), 1, GL_INT, stride,
+        reinterpret_cast<const void*>(4 * sizeof(float)));
+    }
     this->AttributesBoundFor = program;
   }
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Vertices.size() / ExactVertexFloats));

@@ -5,11 +5,11 @@
 // across the near plane (OpenGL clips those in homogeneous coordinates).
 // Each vertex carries its cell; the fragments need nothing else.
 in vec4 clipPosition;
-in float cellIndex; // exact below 2^24
+in int cellIndex; // an integer attribute: every cell id below 2^31
 flat out int vCell;
 
 void main()
 {
-  vCell = int(cellIndex + 0.5);
+  vCell = cellIndex;
   gl_Position = clipPosition;
 }

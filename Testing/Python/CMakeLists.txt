@@ -33,3 +33,11 @@ add_test(NAME PythonPTOrderings
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTOrderings.py" --data "${PT_DATA_DIR}")
 set_tests_properties(PythonPTOrderings PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;ordering" TIMEOUT 600)
+
+# Cell ids past 2^23 in the exact method: 8.46 million tetrahedra, the
+# built-in scene's with the highest ids, against the reference (about 20 s,
+# 5.3 GB).
+add_test(NAME PythonPTLargeCellIds
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTLargeCellIds.py")
+set_tests_properties(PythonPTLargeCellIds PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;large" TIMEOUT 600)
