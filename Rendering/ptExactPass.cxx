@@ -248,6 +248,25 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner)
 {
   renWin->GetState()->vtkglDisable(GL_DEPTH_TEST);
+  // Every cell's planes, gradient and centroid live in one texture buffer,
+  // 6 texels a cell: past the driver's limit (2^27 texels on llvmpipe,
+  // 22.4 million cells) creating it crashes the driver, so such a mesh is
+  // refused, with one error per mesh.
+  GLint maxTexels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  const long long texels = 6LL * mesh.GetNumberOfCells();
+  if (maxTexels > 0 && texels > maxTexels)
+  {
+    if (this->RefusedMesh != mesh.MeshBuiltFrom)
+    {
+      vtkErrorWithObjectMacro(owner, "The exact method keeps 6 texels a tetrahedron in one "
+          "texture buffer: " << mesh.GetNumberOfCells() << " tetrahedra need " << texels
+          << ", more than this OpenGL's limit of " << maxTexels << " ("
+          << maxTexels / 6 << " tetrahedra). Render this mesh with the classic method.");
+      this->RefusedMesh = mesh.MeshBuiltFrom;
+    }
+    return nullptr;
+  }
   if (this->GeometryBuiltFrom != mesh.WorldBuiltFrom || !this->Uploaded)
   {
     this->UploadCells(renWin, mesh);

@@ -57,6 +57,7 @@ private:
   double Center[3] = { 0, 0, 0 };          // origin of the GPU's coordinates
   vtkMTimeType GeometryBuiltFrom = 0;      // world points' stamp
   bool Uploaded = false;
+  vtkMTimeType RefusedMesh = 0; // the mesh refused as too large (its error said once)
   std::vector<float> CellData;             // 6 vec4 per cell: ptTetraGeometry about the centroid, centroid
   vtkMTimeType TransferBuiltFrom = 0;
   std::vector<float> TransferScalars;      // union of control points

@@ -34,10 +34,15 @@ add_test(NAME PythonPTOrderings
 set_tests_properties(PythonPTOrderings PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;ordering" TIMEOUT 600)
 
-# Cell ids past 2^23 in the exact method: 8.46 million tetrahedra, the
-# built-in scene's with the highest ids, against the reference (about 20 s,
-# 5.3 GB).
+# The exact method on large meshes (TestPTLargeMeshes.py): cell ids past
+# 2^23 (8.46 million tetrahedra, the built-in scene's with the highest ids,
+# against the reference; about 20 s, 5.3 GB), and a mesh past the texture
+# buffer's limit (22.4 million: one clear error, classic renders it; about
+# 15 s, 3.7 GB).
 add_test(NAME PythonPTLargeCellIds
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTLargeCellIds.py")
-set_tests_properties(PythonPTLargeCellIds PROPERTIES
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTLargeMeshes.py")
+add_test(NAME PythonPTBeyondTextureLimit
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTLargeMeshes.py"
+    --beyond-texture-limit)
+set_tests_properties(PythonPTLargeCellIds PythonPTBeyondTextureLimit PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;large" TIMEOUT 600)

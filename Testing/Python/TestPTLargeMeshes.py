@@ -1,5 +1,9 @@
 #!/usr/bin/env python3
-"""Cell ids past 2^23 in the exact method (a mesh of 8,460,288 tetrahedra).
+"""The exact method on meshes past what its old encodings held.
+
+usage: TestPTLargeMeshes.py [--beyond-texture-limit]
+
+Cell ids past 2^23 (a mesh of 8,460,288 tetrahedra):
 
 The exact method's vertices carry their cell's id to the fragment shader,
 which reads that cell's planes and scalars. As a float attribute rounded
@@ -12,6 +16,13 @@ built-in scene. The exact image must match the CPU reference as on the
 built-in scene (PSNR >= 50 dB, largest error < 2/255 on the 8-bit images;
 measured 86.0 dB and 1/255 at 128x128; before the fix 30.4 dB and 68/255).
 About 20 s and 5.3 GB here.
+
+--beyond-texture-limit: 22.4 million filler tetrahedra, past the texture
+buffer's limit for the exact method's 6 texels a cell (2^27 texels on
+llvmpipe: 22,369,621 cells). Creating that buffer crashed the driver
+(SIGSEGV, no error); now the mapper refuses the mesh with one error that
+says why and what to use, draws nothing, and the classic method renders
+the same mesh. Before: SIGSEGV (exit 139). About 15 s and 3.7 GB here.
 
 Run with /usr/bin/python3 (PYTHONPATH = the build's site-packages) under a
 display. Exit status 0 pass, 1 fail.
@@ -29,11 +40,10 @@ import projectedtetra as pt
 from projectedtetra.compare import Difference, to_8bit
 from projectedtetra.images import grab_rgb, reference_rgba
 
-FILLER = 1 << 23
 SIZE = (128, 128)
 
 
-def mesh_with_high_ids():
+def mesh_with_high_ids(filler):
     star = pt.vtkPTBuiltInScene.NewMesh()
     from vtkmodules.util.numpy_support import vtk_to_numpy
     points = vtk_to_numpy(star.GetPoints().GetData()).astype(np.float64)
@@ -47,13 +57,13 @@ def mesh_with_high_ids():
     n = len(points)
     all_points = np.vstack([points, filler_points])
     all_density = np.concatenate([density, np.zeros(4)])
-    filler_conn = np.tile(np.arange(n, n + 4, dtype=np.int64), FILLER)
-    connectivity = np.concatenate([filler_conn, conn])
-    ncells = FILLER + star.GetNumberOfCells()
+    connectivity = np.concatenate([np.tile(np.arange(n, n + 4, dtype=np.int64), filler), conn])
+    ncells = filler + star.GetNumberOfCells()
     offsets = np.arange(0, 4 * ncells + 1, 4, dtype=np.int64)
     cells = vtkCellArray()
-    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=1),
-                  numpy_to_vtkIdTypeArray(connectivity, deep=1))
+    # Shallow: the VTK arrays use numpy's memory (kept alive with the grid).
+    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=0),
+                  numpy_to_vtkIdTypeArray(connectivity, deep=0))
     grid = vtkUnstructuredGrid()
     vtk_points = vtkPoints()
     vtk_points.SetData(numpy_to_vtk(all_points, deep=1))
@@ -62,24 +72,33 @@ def mesh_with_high_ids():
     array = numpy_to_vtk(all_density, deep=1)
     array.SetName("density")
     grid.GetPointData().SetScalars(array)
+    grid.keep_alive = (offsets, connectivity)
     return star, grid
 
 
-def main():
-    star, grid = mesh_with_high_ids()
-    print("mesh: %d tetrahedra, the built-in scene's %d with ids %d to %d"
-          % (grid.GetNumberOfCells(), star.GetNumberOfCells(), FILLER, grid.GetNumberOfCells() - 1))
+def render(grid, star, method):
+    """(mapper, RGB uint8 image, camera, property, background, ErrorEvent messages)."""
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+    from vtkmodules.vtkCommonCore import vtkCommand
+
     prop = vtkVolumeProperty()
     pt.vtkPTBuiltInScene.ConfigureProperty(prop)
     background = [0.0, 0.0, 0.0]
     pt.vtkPTBuiltInScene.GetBackground(background)
-
     mapper = pt.vtkPTVolumeMapper()
     mapper.SetInputData(grid)
-    mapper.SetMethodToExact()
+    mapper.SetMethod(method)
     # The filler shares one tetrahedron's faces, which MPVO would warn about:
     # the centroid order is exact enough for the star (as the accuracy tests show).
     mapper.SetOrdering(pt.vtkPTVolumeMapper.ORDERING_CENTROID)
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(obj, event, message):
+        errors.append(message)
+
+    mapper.AddObserver(vtkCommand.ErrorEvent, on_error)
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
@@ -95,10 +114,20 @@ def main():
     window.AddRenderer(renderer)
     window.Render()
     image = grab_rgb(window)
-    print("exact: %d tetrahedra, %d outside the view, %.2f s"
-          % (mapper.GetNumberOfTetrahedra(), mapper.GetNumberOfCellsOutsideView(),
-             mapper.GetLastRenderTime()))
+    window.Render()  # a second frame: the same cause must not be said again
+    window.Finalize()
+    return mapper, image, camera, prop, background, errors
 
+
+def high_ids():
+    star, grid = mesh_with_high_ids(1 << 23)
+    print("mesh: %d tetrahedra, the built-in scene's %d with ids %d to %d"
+          % (grid.GetNumberOfCells(), star.GetNumberOfCells(), 1 << 23,
+             grid.GetNumberOfCells() - 1))
+    mapper, image, camera, prop, background, errors = render(
+        grid, star, pt.vtkPTVolumeMapper.EXACT)
+    print("exact: %d tetrahedra, %.2f s" % (mapper.GetNumberOfTetrahedra(),
+                                            mapper.GetLastRenderTime()))
     ref = pt.vtkPTReferenceRenderer()
     ref.SetInputData(grid)
     ref.SetScalarArrayName("density")
@@ -113,12 +142,34 @@ def main():
     print("reference: %.2f s" % ref.GetLastRenderTime())
     d = Difference(image, reference)
     print("exact against the reference: PSNR %.2f dB, largest %.0f/255" % (d.psnr, 255 * d.max))
-    window.Finalize()
     lit = float((reference > 4).any(axis=2).mean())
-    ok = mapper.GetNumberOfTetrahedra() == grid.GetNumberOfCells() and lit > 0.1
-    ok = ok and d.psnr >= 50.0 and d.max < 2.0 / 255.0
+    ok = (not errors and mapper.GetNumberOfTetrahedra() == grid.GetNumberOfCells() and lit > 0.1
+          and d.psnr >= 50.0 and d.max < 2.0 / 255.0)
     print("PASS" if ok else "FAIL: the exact image differs from the reference (or nothing drew)")
     return 0 if ok else 1
+
+
+def beyond_texture_limit():
+    star, grid = mesh_with_high_ids(22400000 - 71680)
+    print("mesh: %d tetrahedra" % grid.GetNumberOfCells())
+    mapper, image, _, _, _, errors = render(grid, star, pt.vtkPTVolumeMapper.EXACT)
+    message = str(errors[0]) if errors else ""
+    print("exact: %d error(s): %s" % (len(errors), message))
+    ok = len(errors) == 1 and "texture buffer" in message and "classic" in message
+    ok = ok and int(image.max()) == 0  # nothing drawn over the black background
+    mapper, image, _, _, _, errors = render(grid, star, pt.vtkPTVolumeMapper.CLASSIC)
+    lit = float((image > 4).any(axis=2).mean())
+    print("classic: %d error(s), %.1f%% of the image lit" % (len(errors), 100 * lit))
+    ok = ok and not errors and lit > 0.1
+    print("PASS" if ok else "FAIL: the mesh past the limit was not refused clearly, "
+          "or classic did not render it")
+    return 0 if ok else 1
+
+
+def main():
+    if "--beyond-texture-limit" in sys.argv[1:]:
+        return beyond_texture_limit()
+    return high_ids()
 
 
 if __name__ == "__main__":
