@@ -328,6 +328,22 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
   {
     this->Center[k] = numPoints > 0 ? 0.5 * (lo[k] + hi[k]) : 0.0;
   }
+  // Scalars, too, reach the GPU about the middle of their range, in double
+  // first: temperatures in kelvin or pressures with a large offset keep
+  // their variation in single precision. The transfer function's scalars
+  // are shifted by the same origin (UploadTransferFunction).
+  double sLo = VTK_DOUBLE_MAX, sHi = -VTK_DOUBLE_MAX;
+  for (double v : mesh.Scalars)
+  {
+    sLo = std::min(sLo, v);
+    sHi = std::max(sHi, v);
+  }
+  const double scalarOrigin = mesh.Scalars.empty() ? 0.0 : 0.5 * (sLo + sHi);
+  if (scalarOrigin != this->ScalarOrigin)
+  {
+    this->ScalarOrigin = scalarOrigin;
+    this->TransferBuiltFrom = 0; // its scalars must move with the origin
+  }
   this->CellData.assign(24 * static_cast<std::size_t>(numTets), 0.0f);
   vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
     double p[4][3], sv[4];
@@ -353,7 +369,7 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
         {
           p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k] - centroid[k];
         }
-        sv[v] = mesh.Scalars[pts[v]];
+        sv[v] = mesh.Scalars[pts[v]] - scalarOrigin;
       }
       TetraGeometry g;
       if (ComputeTetraGeometry(p, sv, g))
@@ -397,7 +413,7 @@ void ExactPass::UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const Mesh
   {
     double rgb[3];
     tf.Color(x, rgb);
-    this->TransferScalars.push_back(static_cast<float>(x));
+    this->TransferScalars.push_back(static_cast<float>(x - this->ScalarOrigin));
     this->TransferValues.push_back(static_cast<float>(rgb[0]));
     this->TransferValues.push_back(static_cast<float>(rgb[1]));
     this->TransferValues.push_back(static_cast<float>(rgb[2]));

@@ -55,6 +55,7 @@ private:
 
   // Once per mesh and model matrix, and per transfer function.
   double Center[3] = { 0, 0, 0 };          // origin of the GPU's coordinates
+  double ScalarOrigin = 0.0;               // origin of the GPU's scalars (mid-range)
   vtkMTimeType GeometryBuiltFrom = 0;      // world points' stamp
   bool Uploaded = false;
   vtkMTimeType RefusedMesh = 0; // the mesh refused as too large (its error said once)

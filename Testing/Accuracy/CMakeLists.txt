@@ -9,6 +9,7 @@ foreach (scene IN ITEMS
     builtin           # the built-in scene (vtkPTBuiltInScene)
     builtin_dense     # the same, unit distance / 10: ten times the extinction
     builtin_diverging # the same, colours in the Diverging colour space (ParaView's default)
+    builtin_offset    # the same, scalars and transfer function mapped to 1e4 + 1e-3 s
     builtin_opacity_one # a transfer function reaching opacity 1 (infinite extinction, clamped)
     builtin_inside    # the camera inside the mesh
     builtin_wide      # 60-degree perspective close up

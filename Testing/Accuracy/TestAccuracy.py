@@ -34,7 +34,8 @@ inspection; one line "ACCURACY {json}" per scene summarizes the numbers.
 
 Scenes: builtin, builtin_dense (unit distance / 10: ten times the
 extinction, the transfer function's shape unchanged), builtin_diverging (its
-colours in the Diverging colour space, ParaView's default), builtin_opacity_one
+colours in the Diverging colour space, ParaView's default), builtin_offset
+(scalars and transfer function mapped to 1e4 + 1e-3 s), builtin_opacity_one
 (a transfer function that reaches opacity 1 and holds it), builtin_inside (camera
 inside the mesh), builtin_wide (60-degree perspective close up),
 boundary_layer (a box with one layer of cells 1/1000 of the domain thick,
@@ -91,8 +92,8 @@ def import_vtk():
 
     import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (OpenGL factory overrides)
     import vtkmodules.vtkRenderingVolumeOpenGL2 as volume_gl
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkRectilinearGrid, vtkUnstructuredGrid
     from vtkmodules.vtkFiltersSources import vtkSphereSource
     from vtkmodules.vtkRenderingCore import (vtkActor, vtkCamera, vtkPolyDataMapper,
                                              vtkRenderWindow, vtkRenderer, vtkVolume,
@@ -197,6 +198,45 @@ def scene_builtin_diverging(args):
     scene = builtin_scene("builtin_diverging")
     scene.prop.GetRGBTransferFunction(0).SetColorSpaceToDiverging()
     scene.notes.append("colour function in the Diverging colour space (sampled)")
+    return scene
+
+
+def scene_builtin_offset(args):
+    # Scalars with a large offset, as temperatures in kelvin or pressures
+    # are: s' = 1e4 + 1e-3 s, the transfer function's nodes mapped the
+    # same way, so the exact image is the built-in scene's. In single
+    # precision 1e4 keeps about 1e-3 of resolution: the GPU must see the
+    # scalars about a nearby origin.
+    scene = builtin_scene("builtin_offset")
+    offset, scale = 1.0e4, 1.0e-3
+    density = scene.mesh.GetPointData().GetArray("density")
+    values = vtk.vtk_to_numpy(density).astype(np.float64)
+    shifted = vtk.numpy_to_vtk(offset + scale * values, deep=1)
+    shifted.SetName("density")
+    mesh = vtk.vtkUnstructuredGrid()
+    mesh.ShallowCopy(scene.mesh)
+    mesh.GetPointData().RemoveArray("density")
+    mesh.GetPointData().SetScalars(shifted)
+    scene.mesh = mesh
+    color = scene.prop.GetRGBTransferFunction(0)
+    nodes = []
+    for i in range(color.GetSize()):
+        node = [0.0] * 6
+        color.GetNodeValue(i, node)
+        nodes.append(node)
+    color.RemoveAllPoints()
+    for x, r, g, b, mid, sharp in nodes:
+        color.AddRGBPoint(offset + scale * x, r, g, b, mid, sharp)
+    opacity = scene.prop.GetScalarOpacity(0)
+    onodes = []
+    for i in range(opacity.GetSize()):
+        node = [0.0] * 4
+        opacity.GetNodeValue(i, node)
+        onodes.append(node)
+    opacity.RemoveAllPoints()
+    for x, a, mid, sharp in onodes:
+        opacity.AddPoint(offset + scale * x, a, mid, sharp)
+    scene.notes.append("scalars and transfer function nodes mapped to 1e4 + 1e-3 s")
     return scene
 
 
@@ -390,6 +430,7 @@ SCENES = {
     "builtin": scene_builtin,
     "builtin_dense": scene_builtin_dense,
     "builtin_diverging": scene_builtin_diverging,
+    "builtin_offset": scene_builtin_offset,
     "builtin_opacity_one": scene_builtin_opacity_one,
     "builtin_inside": scene_builtin_inside,
     "builtin_wide": scene_builtin_wide,
