@@ -218,24 +218,22 @@ def scene_builtin_offset(args):
     mesh.GetPointData().RemoveArray("density")
     mesh.GetPointData().SetScalars(shifted)
     scene.mesh = mesh
+    def take_nodes(function, width):
+        """The function's nodes (x first, then its values), and the function emptied."""
+        nodes = []
+        for i in range(function.GetSize()):
+            node = [0.0] * width
+            function.GetNodeValue(i, node)
+            nodes.append(node)
+        function.RemoveAllPoints()
+        return nodes
+
     color = scene.prop.GetRGBTransferFunction(0)
-    nodes = []
-    for i in range(color.GetSize()):
-        node = [0.0] * 6
-        color.GetNodeValue(i, node)
-        nodes.append(node)
-    color.RemoveAllPoints()
-    for x, r, g, b, mid, sharp in nodes:
-        color.AddRGBPoint(offset + scale * x, r, g, b, mid, sharp)
+    for x, *rgb_mid_sharp in take_nodes(color, 6):
+        color.AddRGBPoint(offset + scale * x, *rgb_mid_sharp)
     opacity = scene.prop.GetScalarOpacity(0)
-    onodes = []
-    for i in range(opacity.GetSize()):
-        node = [0.0] * 4
-        opacity.GetNodeValue(i, node)
-        onodes.append(node)
-    opacity.RemoveAllPoints()
-    for x, a, mid, sharp in onodes:
-        opacity.AddPoint(offset + scale * x, a, mid, sharp)
+    for x, *a_mid_sharp in take_nodes(opacity, 4):
+        opacity.AddPoint(offset + scale * x, *a_mid_sharp)
     scene.notes.append("scalars and transfer function nodes mapped to 1e4 + 1e-3 s")
     return scene
 
