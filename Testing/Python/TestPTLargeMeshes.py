@@ -31,7 +31,7 @@ import sys
 
 import numpy as np
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (OpenGL factories)
-from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkCellArray, vtkUnstructuredGrid
 from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer, vtkVolume, vtkVolumeProperty
@@ -45,7 +45,6 @@ SIZE = (128, 128)
 
 def mesh_with_high_ids(filler):
     star = pt.vtkPTBuiltInScene.NewMesh()
-    from vtkmodules.util.numpy_support import vtk_to_numpy
     points = vtk_to_numpy(star.GetPoints().GetData()).astype(np.float64)
     density = vtk_to_numpy(star.GetPointData().GetArray("density")).astype(np.float64)
     conn = vtk_to_numpy(star.GetCells().GetConnectivityArray()).astype(np.int64)
@@ -76,8 +75,9 @@ def mesh_with_high_ids(filler):
     return star, grid
 
 
-def render(grid, star, method):
-    """(mapper, RGB uint8 image, camera, property, background, ErrorEvent messages)."""
+def render(grid, star, method, frames=1):
+    """(mapper, RGB uint8 image of the first frame, camera, property, background, ErrorEvent
+    messages over `frames` frames)."""
     from vtkmodules.util.misc import calldata_type
     from vtkmodules.util.vtkConstants import VTK_STRING
     from vtkmodules.vtkCommonCore import vtkCommand
@@ -114,7 +114,8 @@ def render(grid, star, method):
     window.AddRenderer(renderer)
     window.Render()
     image = grab_rgb(window)
-    window.Render()  # a second frame: the same cause must not be said again
+    for _ in range(frames - 1):
+        window.Render()
     window.Finalize()
     return mapper, image, camera, prop, background, errors
 
@@ -152,7 +153,8 @@ def high_ids():
 def beyond_texture_limit():
     star, grid = mesh_with_high_ids(22400000 - 71680)
     print("mesh: %d tetrahedra" % grid.GetNumberOfCells())
-    mapper, image, _, _, _, errors = render(grid, star, pt.vtkPTVolumeMapper.EXACT)
+    # Two frames: the error is said once for the mesh, not once a frame.
+    mapper, image, _, _, _, errors = render(grid, star, pt.vtkPTVolumeMapper.EXACT, frames=2)
     message = str(errors[0]) if errors else ""
     print("exact: %d error(s): %s" % (len(errors), message))
     ok = len(errors) == 1 and "texture buffer" in message and "classic" in message
