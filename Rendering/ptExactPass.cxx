@@ -448,11 +448,18 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
   cam->GetPosition(position);
   cam->GetDirectionOfProjection(dop);
   cam->GetClippingRange(range);
-  // Each fragment's own ray, as a matrix applied to (NDC x, NDC y, 1): the
-  // near-plane point unprojects to h = x C0 + y C1 + (C3 - C2) (C: columns
-  // of clipToWorld). Under perspective the direction from the eye,
-  // h.xyz - eye h.w, is linear in (x, y, 1); under parallel projection the
-  // ray's origin h.xyz / h.w is (h.w is constant). Computed in double.
+  // Each fragment's own ray, as two matrices applied to (NDC x, NDC y, 1),
+  // computed in double; positions relative to the mesh centre. The
+  // near-plane point of a pixel unprojects to h = x C0 + y C1 + (C3 - C2)
+  // (C: columns of clipToWorld), h.w the same for every pixel. Perspective:
+  // the direction from the eye, d = h.xyz - eye h.w, is linear in
+  // (x, y, 1), and d . v is constant (v: the direction of projection; the
+  // near plane is normal to it), so the ray's crossing of the plane through
+  // the mesh centre normal to v, eye - d (eye . v) / (d . v), is linear too.
+  // Parallel: the near-plane point h.xyz / h.w is linear; moved along v
+  // onto that plane it still is. The shader's ray starts at that crossing,
+  // near the mesh, not at an eye that may be a million units away, whose
+  // digits the ray's closest point to a cell would lose in single precision.
   {
     const bool parallel = cam->GetParallelProjection() != 0;
     const double eyeRel[3] = { position[0] - this->Center[0], position[1] - this->Center[1],
@@ -464,35 +471,68 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
       column[1][r] = clipToWorld[4 * r + 1];
       column[2][r] = clipToWorld[4 * r + 3] - clipToWorld[4 * r + 2];
     }
-    double ray[3][3];
+    double direction[3][3]; // perspective: h.xyz - eye h.w
+    double origin[3][3];    // the crossing of the mesh centre's plane
     for (int c = 0; c < 3; ++c)
     {
       for (int k = 0; k < 3; ++k)
       {
-        ray[c][k] = parallel ? column[c][k] / column[2][3] : column[c][k] - eyeRel[k] * column[c][3];
+        direction[c][k] = column[c][k] - eyeRel[k] * column[c][3];
+      }
+    }
+    if (parallel)
+    {
+      // Near-plane points h.xyz / h.w, moved along the view onto the plane.
+      for (int c = 0; c < 3; ++c)
+      {
+        double p[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          p[k] = column[c][k] / column[2][3];
+        }
+        // (The x and y columns are normal to v already: this keeps them.)
+        const double along = vtkMath::Dot(p, dop);
+        for (int k = 0; k < 3; ++k)
+        {
+          origin[c][k] = p[k] - along * dop[k];
+        }
+      }
+    }
+    else
+    {
+      const double dv = vtkMath::Dot(direction[2], dop);
+      const double scale = dv != 0.0 ? -vtkMath::Dot(eyeRel, dop) / dv : 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          origin[c][k] = scale * direction[c][k] + (c == 2 ? eyeRel[k] : 0.0);
+        }
       }
     }
     // The direction must point away from the eye (h.w's sign is the inverse's choice).
-    const double sign = (!parallel && vtkMath::Dot(ray[2], dop) < 0.0) ? -1.0 : 1.0;
-    float rayGL[9];
+    const double sign = (!parallel && vtkMath::Dot(direction[2], dop) < 0.0) ? -1.0 : 1.0;
+    float directionGL[9], originGL[9];
     for (int c = 0; c < 3; ++c)
     {
       for (int k = 0; k < 3; ++k)
       {
-        rayGL[3 * c + k] = static_cast<float>(sign * ray[c][k]);
+        directionGL[3 * c + k] = static_cast<float>(sign * direction[c][k]);
+        originGL[3 * c + k] = static_cast<float>(origin[c][k]);
       }
     }
-    program->SetUniformMatrix3x3("pixelRay", rayGL);
+    program->SetUniformMatrix3x3("pixelDirection", directionGL);
+    program->SetUniformMatrix3x3("pixelOrigin", originGL);
   }
-  const float eyeRelative[3] = { static_cast<float>(position[0] - this->Center[0]),
-    static_cast<float>(position[1] - this->Center[1]),
-    static_cast<float>(position[2] - this->Center[2]) };
+  // The near plane's distance along v from the mesh centre's plane: the
+  // difference of two large numbers when the eye is far, taken in double.
+  const double centerRel[3] = { this->Center[0] - position[0], this->Center[1] - position[1],
+    this->Center[2] - position[2] };
   const float viewDirection[3] = { static_cast<float>(dop[0]), static_cast<float>(dop[1]),
     static_cast<float>(dop[2]) };
-  program->SetUniform3f("eye", eyeRelative);
   program->SetUniform3f("viewDirection", viewDirection);
+  program->SetUniformf("nearOffset", static_cast<float>(range[0] - vtkMath::Dot(centerRel, dop)));
   program->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
-  program->SetUniformf("nearDistance", static_cast<float>(range[0]));
   const float viewport[4] = { 0.0f, 0.0f, static_cast<float>(frame.Size[0]),
     static_cast<float>(frame.Size[1]) };
   program->SetUniform4f("viewport", viewport);

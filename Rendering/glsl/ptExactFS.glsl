@@ -25,12 +25,17 @@ uniform int opacityModel;          // 0: tau = -ln(1 - a)/d, 1: tau = a/d
 uniform float maximumOpacity;
 uniform sampler2D sceneDepth;      // opaque geometry's depth, window sized
 uniform mat4 clipToWorld;
-uniform mat3 pixelRay;             // (NDC x, y, 1) -> direction (perspective) or origin (parallel)
+// Everything about the camera relative to the mesh centre, so that an eye
+// far from a small mesh loses no digits (the products are made in double on
+// the CPU, ptExactPass.cxx):
+uniform mat3 pixelOrigin;          // (NDC x, y, 1) -> where the pixel's ray crosses the
+                                   // plane through the mesh centre normal to viewDirection
+uniform mat3 pixelDirection;       // (NDC x, y, 1) -> the ray's direction (perspective)
 uniform vec4 viewport;             // x, y, width, height of the renderer
-uniform vec3 eye;                  // camera position, relative to the mesh centre
 uniform vec3 viewDirection;        // direction of projection, unit
 uniform int parallelProjection;
-uniform float nearDistance;        // near clipping distance along viewDirection
+uniform float nearOffset;          // near clipping plane's distance along viewDirection
+                                   // from the mesh centre's plane (negative: in front)
 //PT::Output::Dec
 
 // -ln(1 - a), a in [0, 1): a series for small a, where 1 - a would lose a's digits.
@@ -173,9 +178,9 @@ void main()
 {
   int cell = vCell;
   vec2 ndcXY = 2.0 * gl_FragCoord.xy / viewport.zw - 1.0;
-  vec3 ray = pixelRay * vec3(ndcXY, 1.0);
-  vec3 dir = (parallelProjection != 0) ? viewDirection : normalize(ray);
-  vec3 origin = (parallelProjection != 0) ? ray : eye;
+  vec3 dir = (parallelProjection != 0) ? viewDirection
+                                        : normalize(pixelDirection * vec3(ndcXY, 1.0));
+  vec3 origin = pixelOrigin * vec3(ndcXY, 1.0);
   // Positions are taken relative to the cell's centroid c, which its planes
   // and gradient are relative to, and distances along the ray from the
   // ray's point o nearest c: all small numbers that keep thin cells' digits.
@@ -205,8 +210,9 @@ void main()
     }
   }
   // Nothing in front of the near clipping plane is seen.
-  vec3 oFromEye = (c - eye) + o;
-  tEnter = max(tEnter, (nearDistance - dot(viewDirection, oFromEye)) / dot(viewDirection, dir));
+  // Depths along viewDirection are taken from the mesh centre's plane.
+  vec3 oFromCenter = c + o;
+  tEnter = max(tEnter, (nearOffset - dot(viewDirection, oFromCenter)) / dot(viewDirection, dir));
   // An opaque surface ends the segment.
   float opaque = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
   if (opaque < 1.0)
@@ -265,5 +271,5 @@ void main()
     next += increasing ? 1 : -1;
   }
   // The A-buffer sorts a pixel's segments by where they end: cells do not overlap.
-  PT_OUTPUT(vec4(C, 1.0 - T), dot(viewDirection, oFromEye + tExit * dir));
+  PT_OUTPUT(vec4(C, 1.0 - T), dot(viewDirection, oFromCenter + tExit * dir));
 }

@@ -13,6 +13,7 @@ foreach (scene IN ITEMS
     builtin_opacity_one # a transfer function reaching opacity 1 (infinite extinction, clamped)
     builtin_inside    # the camera inside the mesh
     builtin_wide      # 60-degree perspective close up
+    builtin_far       # the built-in view from a million times farther, zoomed to fit
     boundary_layer    # a layer of cells 1/1000 of the domain thick, the scalar varying across it
     opaque_sphere     # an opaque vtkSphereSource actor inside the built-in scene
     bluntfin          # PT_DATA_DIR/bluntfin_tets_merged.vtu, Density

@@ -37,7 +37,8 @@ extinction, the transfer function's shape unchanged), builtin_diverging (its
 colours in the Diverging colour space, ParaView's default), builtin_offset
 (scalars and transfer function mapped to 1e4 + 1e-3 s), builtin_opacity_one
 (a transfer function that reaches opacity 1 and holds it), builtin_inside (camera
-inside the mesh), builtin_wide (60-degree perspective close up),
+inside the mesh), builtin_wide (60-degree perspective close up), builtin_far
+(the built-in view from 1e6 times farther, the view angle narrowed to frame it the same),
 boundary_layer (a box with one layer of cells 1/1000 of the domain thick,
 the scalar varying across it), opaque_sphere (a vtkSphereSource actor in the
 built-in scene), and on PT_DATA_DIR: bluntfin, comb, spx, fertility (skip,
@@ -294,6 +295,22 @@ def scene_builtin_wide(args):
     return scene
 
 
+def scene_builtin_far(args):
+    """The built-in view from a million times farther, zoomed to the same framing."""
+    scene = builtin_scene("builtin_far")
+    cam = scene.camera
+    position = np.array(cam.GetPosition())
+    focal = np.array(cam.GetFocalPoint())
+    distance = np.linalg.norm(position - focal)
+    far = 1.0e6
+    angle = math.degrees(2.0 * math.atan(math.tan(math.radians(cam.GetViewAngle() / 2.0))
+                                         * distance / far))
+    cam.SetPosition(*(focal + (position - focal) * (far / distance)))
+    cam.SetViewAngle(angle)
+    scene.reset_clipping_range()
+    return scene
+
+
 def boundary_layer_mesh():
     """[0, 1]^3 in 10 x 10 x 11 hexahedra (5 tetrahedra each), layer z in [0.6, 0.601]."""
     xs = np.linspace(0.0, 1.0, 11)
@@ -432,6 +449,7 @@ SCENES = {
     "builtin_opacity_one": scene_builtin_opacity_one,
     "builtin_inside": scene_builtin_inside,
     "builtin_wide": scene_builtin_wide,
+    "builtin_far": scene_builtin_far,
     "boundary_layer": scene_boundary_layer,
     "opaque_sphere": scene_opaque_sphere,
     "bluntfin": scene_bluntfin,
