@@ -10,6 +10,7 @@
 #include "vtkCamera.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -285,7 +286,11 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   this->SetCameraUniforms(program, frame);
 
   program->SetUniformi("tfCount", static_cast<int>(this->TransferScalars.size()));
-  program->SetUniformf("unitDistance", static_cast<float>(mesh.Transfer.GetUnitDistance()));
+  // Single precision holds unit distances in [1e-30, 1e30]; beyond them the
+  // extinction of any visible opacity is as good as infinite (or zero)
+  // over a cell either way, and 1e-300 would be 0 (a division by zero).
+  program->SetUniformf("unitDistance",
+    static_cast<float>(std::min(std::max(mesh.Transfer.GetUnitDistance(), 1e-30), 1e30)));
   program->SetUniformi("opacityModel", this->LinearTau ? 1 : 0);
   program->SetUniformf("maximumOpacity", static_cast<float>(TransferFunction::MaximumOpacity));
 
@@ -303,6 +308,14 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   {
     abuffer->SetUniforms(program);
   }
+  // The fragments clip their segments to the clipping range themselves
+  // (ptExactFS.glsl), exactly; OpenGL's clipping at the near and far planes
+  // would instead cut the covering polygons, whose depths are not the
+  // segments', and under an extreme range (near 1e-300, far 1e300) every
+  // vertex's depth rounds onto the far plane in single precision and may be
+  // clipped. The side planes still clip (they keep w > 0).
+  this->DepthClampWasOn = glIsEnabled(GL_DEPTH_CLAMP) == GL_TRUE;
+  glEnable(GL_DEPTH_CLAMP);
   return program;
 }
 
@@ -328,21 +341,33 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
   {
     this->Center[k] = numPoints > 0 ? 0.5 * (lo[k] + hi[k]) : 0.0;
   }
-  // Scalars, too, reach the GPU about the middle of their range, in double
-  // first: temperatures in kelvin or pressures with a large offset keep
-  // their variation in single precision. The transfer function's scalars
-  // are shifted by the same origin (UploadTransferFunction).
+  // Scalars, too, reach the GPU about the middle of their range and scaled
+  // to [-1, 1], in double first: temperatures in kelvin or pressures with a
+  // large offset keep their variation in single precision, and scalars
+  // near 1e300 or 1e-300 (beyond single precision's range) their values.
+  // The transfer function's scalars are mapped the same way
+  // (UploadTransferFunction).
   double sLo = VTK_DOUBLE_MAX, sHi = -VTK_DOUBLE_MAX;
   for (double v : mesh.Scalars)
   {
     sLo = std::min(sLo, v);
     sHi = std::max(sHi, v);
   }
-  const double scalarOrigin = mesh.Scalars.empty() ? 0.0 : 0.5 * (sLo + sHi);
-  if (scalarOrigin != this->ScalarOrigin)
+  if (mesh.Scalars.empty())
+  {
+    sLo = sHi = 0.0;
+  }
+  const double scalarOrigin = 0.5 * sLo + 0.5 * sHi; // no overflow near the double's limits
+  const double halfRange = 0.5 * sHi - 0.5 * sLo;
+  const double scalarScale = halfRange > 0.0 && std::isfinite(1.0 / halfRange) ? 1.0 / halfRange : 1.0;
+  if (scalarOrigin != this->ScalarOrigin || scalarScale != this->ScalarScale ||
+    sLo != this->ScalarRange[0] || sHi != this->ScalarRange[1])
   {
     this->ScalarOrigin = scalarOrigin;
-    this->TransferBuiltFrom = 0; // its scalars must move with the origin
+    this->ScalarScale = scalarScale;
+    this->ScalarRange[0] = sLo;
+    this->ScalarRange[1] = sHi;
+    this->TransferBuiltFrom = 0; // its scalars must move with the mapping
   }
   this->CellData.assign(24 * static_cast<std::size_t>(numTets), 0.0f);
   vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
@@ -369,7 +394,7 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
         {
           p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k] - centroid[k];
         }
-        sv[v] = mesh.Scalars[pts[v]] - scalarOrigin;
+        sv[v] = (mesh.Scalars[pts[v]] - scalarOrigin) * scalarScale;
       }
       TetraGeometry g;
       if (ComputeTetraGeometry(p, sv, g))
@@ -406,14 +431,30 @@ void ExactPass::UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const Mesh
   const TransferFunction tf = mesh.Transfer.IsColorSampled()
     ? mesh.Transfer.WithColorWithin(ColorFitTolerance)
     : mesh.Transfer;
-  const std::vector<double> nodes = tf.LinearPieceBreaks();
+  // Only the part over the mesh's scalar range is ever evaluated (a cell's
+  // scalars interpolate its vertices'): the nodes inside it and the
+  // function's values at its ends, so that no node's mapped scalar
+  // overflows single precision however far outside the range it lies.
+  std::vector<double> nodes{ this->ScalarRange[0] };
+  for (double x : tf.LinearPieceBreaks())
+  {
+    if (x > this->ScalarRange[0] && x < this->ScalarRange[1])
+    {
+      nodes.push_back(x);
+    }
+  }
+  if (this->ScalarRange[1] > this->ScalarRange[0])
+  {
+    nodes.push_back(this->ScalarRange[1]);
+  }
   this->TransferScalars.clear();
   this->TransferValues.clear();
   for (double x : nodes)
   {
     double rgb[3];
     tf.Color(x, rgb);
-    this->TransferScalars.push_back(static_cast<float>(x - this->ScalarOrigin));
+    this->TransferScalars.push_back(
+      static_cast<float>((x - this->ScalarOrigin) * this->ScalarScale));
     this->TransferValues.push_back(static_cast<float>(rgb[0]));
     this->TransferValues.push_back(static_cast<float>(rgb[1]));
     this->TransferValues.push_back(static_cast<float>(rgb[2]));
@@ -460,16 +501,30 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
   // onto that plane it still is. The shader's ray starts at that crossing,
   // near the mesh, not at an eye that may be a million units away, whose
   // digits the ray's closest point to a cell would lose in single precision.
+  // The rays do not depend on the clipping range, but an extreme range makes
+  // the projection singular even in double (near 1e-300 and far 1e300: its
+  // z and w rows agree), so they are taken from a copy of the camera with
+  // a moderate one.
   {
     const bool parallel = cam->GetParallelProjection() != 0;
     const double eyeRel[3] = { position[0] - this->Center[0], position[1] - this->Center[1],
       position[2] - this->Center[2] };
+    vtkNew<vtkCamera> rayCamera;
+    rayCamera->DeepCopy(cam);
+    rayCamera->SetClippingRange(0.5 * cam->GetDistance(), 2.0 * cam->GetDistance());
+    const double aspect =
+      frame.Size[1] > 0 ? static_cast<double>(frame.Size[0]) / frame.Size[1] : 1.0;
+    double rayWorldToClip[16], rayClipToWorld[16];
+    vtkMatrix4x4::Multiply4x4(
+      rayCamera->GetCompositeProjectionTransformMatrix(aspect, -1, 1)->GetData(), shift,
+      rayWorldToClip);
+    vtkMatrix4x4::Invert(rayWorldToClip, rayClipToWorld);
     double column[3][4];
     for (int r = 0; r < 4; ++r)
     {
-      column[0][r] = clipToWorld[4 * r + 0];
-      column[1][r] = clipToWorld[4 * r + 1];
-      column[2][r] = clipToWorld[4 * r + 3] - clipToWorld[4 * r + 2];
+      column[0][r] = rayClipToWorld[4 * r + 0];
+      column[1][r] = rayClipToWorld[4 * r + 1];
+      column[2][r] = rayClipToWorld[4 * r + 3] - rayClipToWorld[4 * r + 2];
     }
     double direction[3][3]; // perspective: h.xyz - eye h.w
     double origin[3][3];    // the crossing of the mesh centre's plane
@@ -478,6 +533,28 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
       for (int k = 0; k < 3; ++k)
       {
         direction[c][k] = column[c][k] - eyeRel[k] * column[c][3];
+      }
+    }
+    // Any positive multiple of the direction serves (the shader normalises
+    // it, and the crossing below does not depend on it): scaled to at most 1,
+    // as an extreme clipping range (near 1e-300) makes clipToWorld's entries
+    // overflow single precision.
+    double largest = 0.0;
+    for (const auto& col : direction)
+    {
+      for (double v : col)
+      {
+        largest = std::max(largest, std::abs(v));
+      }
+    }
+    if (largest > 0.0 && std::isfinite(largest))
+    {
+      for (auto& col : direction)
+      {
+        for (double& v : col)
+        {
+          v /= largest;
+        }
       }
     }
     if (parallel)
@@ -524,14 +601,16 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
     program->SetUniformMatrix3x3("pixelDirection", directionGL);
     program->SetUniformMatrix3x3("pixelOrigin", originGL);
   }
-  // The near plane's distance along v from the mesh centre's plane: the
-  // difference of two large numbers when the eye is far, taken in double.
+  // The clipping planes' distances along v from the mesh centre's plane:
+  // differences of large numbers when the eye is far, taken in double.
   const double centerRel[3] = { this->Center[0] - position[0], this->Center[1] - position[1],
     this->Center[2] - position[2] };
   const float viewDirection[3] = { static_cast<float>(dop[0]), static_cast<float>(dop[1]),
     static_cast<float>(dop[2]) };
   program->SetUniform3f("viewDirection", viewDirection);
-  program->SetUniformf("nearOffset", static_cast<float>(range[0] - vtkMath::Dot(centerRel, dop)));
+  const double centerDepth = vtkMath::Dot(centerRel, dop);
+  program->SetUniformf("nearOffset", static_cast<float>(range[0] - centerDepth));
+  program->SetUniformf("farOffset", static_cast<float>(range[1] - centerDepth));
   program->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
   const float viewport[4] = { 0.0f, 0.0f, static_cast<float>(frame.Size[0]),
     static_cast<float>(frame.Size[1]) };
@@ -568,6 +647,10 @@ void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
 
 void ExactPass::End()
 {
+  if (!this->DepthClampWasOn)
+  {
+    glDisable(GL_DEPTH_CLAMP);
+  }
   this->SceneDepth->Deactivate();
   this->SceneDepth = nullptr;
   this->TransferValueTexture->Deactivate();

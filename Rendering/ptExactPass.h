@@ -52,10 +52,13 @@ private:
   void SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame);
 
   bool LinearTau = false;
+  bool DepthClampWasOn = false; // GL_DEPTH_CLAMP before Begin, restored by End
 
   // Once per mesh and model matrix, and per transfer function.
   double Center[3] = { 0, 0, 0 };          // origin of the GPU's coordinates
-  double ScalarOrigin = 0.0;               // origin of the GPU's scalars (mid-range)
+  double ScalarOrigin = 0.0;               // the GPU's scalars: (s - origin) * scale,
+  double ScalarScale = 1.0;                //   the mesh's range mapped to [-1, 1]
+  double ScalarRange[2] = { 0.0, 0.0 };
   vtkMTimeType GeometryBuiltFrom = 0;      // world points' stamp
   bool Uploaded = false;
   vtkMTimeType RefusedMesh = 0; // the mesh refused as too large (its error said once)

@@ -6,8 +6,8 @@
 // primitive drawn lies), so any primitive covering the pixel serves: the
 // ray enters the cell at the last plane it crosses inwards (or at the near
 // clipping plane) and leaves it at the first plane it crosses outwards (or
-// at the opaque surface drawn before); a ray that misses the cell is
-// discarded. The scalar is linear along the segment; the segment is split
+// at the far clipping plane, or at the opaque surface drawn before); a ray
+// that misses the cell is discarded. The scalar is linear along the segment; the segment is split
 // at the transfer function's control points; on each piece colour and
 // opacity are linear in the scalar, the optical depth D(x) has a closed
 // form for both opacity models, and the emission integral reduces by parts to
@@ -34,8 +34,8 @@ uniform mat3 pixelDirection;       // (NDC x, y, 1) -> the ray's direction (pers
 uniform vec4 viewport;             // x, y, width, height of the renderer
 uniform vec3 viewDirection;        // direction of projection, unit
 uniform int parallelProjection;
-uniform float nearOffset;          // near clipping plane's distance along viewDirection
-                                   // from the mesh centre's plane (negative: in front)
+uniform float nearOffset;          // the clipping planes' distances along viewDirection
+uniform float farOffset;           // from the mesh centre's plane (negative: in front)
 //PT::Output::Dec
 
 // -ln(1 - a), a in [0, 1): a series for small a, where 1 - a would lose a's digits.
@@ -209,10 +209,12 @@ void main()
       discard; // parallel to a face, outside it
     }
   }
-  // Nothing in front of the near clipping plane is seen.
+  // Nothing outside the clipping range is seen (README, "the exact image").
   // Depths along viewDirection are taken from the mesh centre's plane.
   vec3 oFromCenter = c + o;
-  tEnter = max(tEnter, (nearOffset - dot(viewDirection, oFromCenter)) / dot(viewDirection, dir));
+  float depthRate = dot(viewDirection, dir); // > 0: depth gained per unit along the ray
+  tEnter = max(tEnter, (nearOffset - dot(viewDirection, oFromCenter)) / depthRate);
+  tExit = min(tExit, (farOffset - dot(viewDirection, oFromCenter)) / depthRate);
   // An opaque surface ends the segment.
   float opaque = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
   if (opaque < 1.0)

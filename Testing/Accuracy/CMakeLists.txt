@@ -10,10 +10,15 @@ foreach (scene IN ITEMS
     builtin_dense     # the same, unit distance / 10: ten times the extinction
     builtin_diverging # the same, colours in the Diverging colour space (ParaView's default)
     builtin_offset    # the same, scalars and transfer function mapped to 1e4 + 1e-3 s
+    builtin_huge      # the same mapped to 1e300 s (beyond single precision's range)
+    builtin_tiny      # the same mapped to 1e-300 s
+    builtin_opaque_unit # unit distance 1e-300: every visible opacity opaque at once
     builtin_opacity_one # a transfer function reaching opacity 1 (infinite extinction, clamped)
     builtin_inside    # the camera inside the mesh
     builtin_wide      # 60-degree perspective close up
     builtin_far       # the built-in view from a million times farther, zoomed to fit
+    builtin_clipped   # both clipping planes through the mesh
+    builtin_wide_clipping # clipping range [1e-300, 1e300]
     boundary_layer    # a layer of cells 1/1000 of the domain thick, the scalar varying across it
     opaque_sphere     # an opaque vtkSphereSource actor inside the built-in scene
     bluntfin          # PT_DATA_DIR/bluntfin_tets_merged.vtu, Density

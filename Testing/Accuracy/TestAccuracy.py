@@ -35,10 +35,14 @@ inspection; one line "ACCURACY {json}" per scene summarizes the numbers.
 Scenes: builtin, builtin_dense (unit distance / 10: ten times the
 extinction, the transfer function's shape unchanged), builtin_diverging (its
 colours in the Diverging colour space, ParaView's default), builtin_offset
-(scalars and transfer function mapped to 1e4 + 1e-3 s), builtin_opacity_one
+(scalars and transfer function mapped to 1e4 + 1e-3 s), builtin_huge and
+builtin_tiny (mapped to 1e300 s and 1e-300 s), builtin_opaque_unit (unit
+distance 1e-300), builtin_opacity_one
 (a transfer function that reaches opacity 1 and holds it), builtin_inside (camera
 inside the mesh), builtin_wide (60-degree perspective close up), builtin_far
 (the built-in view from 1e6 times farther, the view angle narrowed to frame it the same),
+builtin_clipped (both clipping planes through the mesh), builtin_wide_clipping
+(clipping range [1e-300, 1e300]),
 boundary_layer (a box with one layer of cells 1/1000 of the domain thick,
 the scalar varying across it), opaque_sphere (a vtkSphereSource actor in the
 built-in scene), and on PT_DATA_DIR: bluntfin, comb, spx, fertility (skip,
@@ -202,14 +206,10 @@ def scene_builtin_diverging(args):
     return scene
 
 
-def scene_builtin_offset(args):
-    # Scalars with a large offset, as temperatures in kelvin or pressures
-    # are: s' = 1e4 + 1e-3 s, the transfer function's nodes mapped the
-    # same way, so the exact image is the built-in scene's. In single
-    # precision 1e4 keeps about 1e-3 of resolution: the GPU must see the
-    # scalars about a nearby origin.
-    scene = builtin_scene("builtin_offset")
-    offset, scale = 1.0e4, 1.0e-3
+def builtin_scene_mapped(name, offset, scale):
+    """The built-in scene with scalars s' = offset + scale s and the transfer function's nodes
+    mapped the same way: the exact image is the built-in scene's."""
+    scene = builtin_scene(name)
     density = scene.mesh.GetPointData().GetArray("density")
     values = vtk.vtk_to_numpy(density).astype(np.float64)
     shifted = vtk.numpy_to_vtk(offset + scale * values, deep=1)
@@ -219,6 +219,7 @@ def scene_builtin_offset(args):
     mesh.GetPointData().RemoveArray("density")
     mesh.GetPointData().SetScalars(shifted)
     scene.mesh = mesh
+
     def take_nodes(function, width):
         """The function's nodes (x first, then its values), and the function emptied."""
         nodes = []
@@ -235,7 +236,53 @@ def scene_builtin_offset(args):
     opacity = scene.prop.GetScalarOpacity(0)
     for x, *a_mid_sharp in take_nodes(opacity, 4):
         opacity.AddPoint(offset + scale * x, *a_mid_sharp)
-    scene.notes.append("scalars and transfer function nodes mapped to 1e4 + 1e-3 s")
+    scene.notes.append("scalars and transfer function nodes mapped to %g + %g s" % (offset, scale))
+    return scene
+
+
+def scene_builtin_offset(args):
+    # Scalars with a large offset, as temperatures in kelvin or pressures
+    # are: s' = 1e4 + 1e-3 s. In single precision 1e4 keeps about 1e-3 of
+    # resolution: the GPU must see the scalars about a nearby origin.
+    return builtin_scene_mapped("builtin_offset", 1.0e4, 1.0e-3)
+
+
+def scene_builtin_huge(args):
+    # Scalars near 1e300 and 1e-300, beyond single precision's range at both
+    # ends: the GPU must see them scaled, not only shifted.
+    return builtin_scene_mapped("builtin_huge", 0.0, 1.0e300)
+
+
+def scene_builtin_tiny(args):
+    return builtin_scene_mapped("builtin_tiny", 0.0, 1.0e-300)
+
+
+def scene_builtin_opaque_unit(args):
+    # A unit distance of 1e-300: extinction beyond single precision's range,
+    # every visible opacity opaque at once; the image is the first surface
+    # of nonzero opacity.
+    scene = builtin_scene("builtin_opaque_unit")
+    scene.prop.SetScalarOpacityUnitDistance(1.0e-300)
+    scene.notes.append("unit distance %g" % scene.prop.GetScalarOpacityUnitDistance())
+    return scene
+
+
+def scene_builtin_wide_clipping(args):
+    # The clipping range [1e-300, 1e300] around the built-in view.
+    scene = builtin_scene("builtin_wide_clipping")
+    scene.camera.SetClippingRange(1.0e-300, 1.0e300)
+    scene.notes.append("clipping range %s" % (scene.camera.GetClippingRange(),))
+    return scene
+
+
+def scene_builtin_clipped(args):
+    # Both clipping planes through the mesh: the segments end at them.
+    scene = builtin_scene("builtin_clipped")
+    cam = scene.camera
+    near, far = cam.GetClippingRange()
+    distance = cam.GetDistance()
+    cam.SetClippingRange(distance - 0.5, distance + 0.4)
+    scene.notes.append("clipping range %s (reset: %s)" % (cam.GetClippingRange(), (near, far)))
     return scene
 
 
@@ -446,6 +493,11 @@ SCENES = {
     "builtin_dense": scene_builtin_dense,
     "builtin_diverging": scene_builtin_diverging,
     "builtin_offset": scene_builtin_offset,
+    "builtin_huge": scene_builtin_huge,
+    "builtin_tiny": scene_builtin_tiny,
+    "builtin_opaque_unit": scene_builtin_opaque_unit,
+    "builtin_wide_clipping": scene_builtin_wide_clipping,
+    "builtin_clipped": scene_builtin_clipped,
     "builtin_opacity_one": scene_builtin_opacity_one,
     "builtin_inside": scene_builtin_inside,
     "builtin_wide": scene_builtin_wide,
