@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -54,9 +55,29 @@ struct vtkPTVolumeMapper::Internals
   pt::ExactPass Exact;
   pt::ABuffer ABuffer;
   bool WarnedNoABuffer = false;
+  std::string LastInputError; // InputError: the message and the state it was said in
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   vtkWindow* Context = nullptr;
 };
+
+namespace
+{
+// A message built with <<, as vtkErrorMacro's are, for InputError.
+class Message
+{
+public:
+  template <typename T>
+  Message& operator<<(const T& value)
+  {
+    this->Stream << value;
+    return *this;
+  }
+  operator std::string() const { return this->Stream.str(); }
+
+private:
+  std::ostringstream Stream;
+};
+} // namespace
 
 vtkStandardNewMacro(vtkPTVolumeMapper);
 
@@ -142,8 +163,9 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastRenderAborted = false;
   if (this->BlendMode != COMPOSITE_BLEND)
   {
-    vtkErrorMacro("Only composite blending is supported: projected tetrahedra composite "
-                  "back to front (section 2.6).");
+    this->InputError(Message() << "Only composite blending is supported: projected tetrahedra "
+                                  "composite back to front (section 2.6).",
+      vol);
     return;
   }
 
@@ -153,6 +175,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  impl.LastInputError.clear();
   this->NumberOfTetrahedra = impl.Mesh.GetNumberOfCells();
   if (this->NumberOfTetrahedra == 0)
   {
@@ -212,7 +235,7 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   vtkDataSet* input = this->GetDataSetInput();
   if (!input)
   {
-    vtkErrorMacro("No input.");
+    this->InputError(Message() << "No input.", vol);
     return false;
   }
   // The scalar of a multi-component array: the mapper's choice, or the
@@ -245,18 +268,23 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
     input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars)
   {
-    vtkErrorMacro("No scalars to render: the input has no "
-      << (this->ArrayName && *this->ArrayName ? std::string("array named '") + this->ArrayName + "'"
-                                               : std::string("active point scalars"))
-      << ". Select a point array with SelectScalarArray and SetScalarModeToUsePointFieldData.");
+    const std::string what = this->ArrayName && *this->ArrayName
+      ? std::string("array named '") + this->ArrayName + "'"
+      : std::string("active point scalars");
+    this->InputError(Message() << "No scalars to render: the input has no " << what
+                               << ". Select a point array with SelectScalarArray and "
+                                  "SetScalarModeToUsePointFieldData.",
+      vol);
     return false;
   }
   const int numComponents = scalars->GetNumberOfComponents();
   if (vectorMode == COMPONENT && vectorComponent >= numComponents)
   {
-    vtkErrorMacro("VectorComponent " << vectorComponent << " is out of range: array '"
-                                     << (scalars->GetName() ? scalars->GetName() : "") << "' has "
-                                     << numComponents << " component(s).");
+    this->InputError(Message() << "VectorComponent " << vectorComponent
+                               << " is out of range: array '"
+                               << (scalars->GetName() ? scalars->GetName() : "") << "' has "
+                               << numComponents << " component(s).",
+      vol);
     return false;
   }
 
@@ -265,17 +293,18 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   {
     if (!this->CellScalarsToPoints)
     {
-      vtkErrorMacro("Scalars '" << (scalars->GetName() ? scalars->GetName() : "")
-                                << "' are cell data; projected tetrahedra interpolate point "
-                                   "scalars. Convert them with vtkCellDataToPointData (ParaView: "
-                                   "Cell Data to Point Data) or turn CellScalarsToPoints on.");
+      this->InputError(Message() << "Scalars '" << (scalars->GetName() ? scalars->GetName() : "")
+                                 << "' are cell data; projected tetrahedra interpolate point "
+                                    "scalars. Convert them with vtkCellDataToPointData (ParaView: "
+                                    "Cell Data to Point Data) or turn CellScalarsToPoints on.",
+        vol);
       return false;
     }
     // Averaged to the points on a shallow copy: the input is never modified.
     pointSource = pt::AverageCellScalarsToPoints(input, scalars);
     if (!pointSource)
     {
-      vtkErrorMacro("Averaging the cell scalars to the points failed.");
+      this->InputError(Message() << "Averaging the cell scalars to the points failed.", vol);
       return false;
     }
     scalars = pointSource->GetPointData()->GetArray(0);
@@ -294,7 +323,7 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
     mesh.Tetrahedra = tetrahedralize->GetOutput();
     if (!mesh.Tetrahedra || mesh.Tetrahedra->GetNumberOfPoints() != pointSource->GetNumberOfPoints())
     {
-      vtkErrorMacro("Tetrahedralizing the input failed.");
+      this->InputError(Message() << "Tetrahedralizing the input failed.", vol);
       mesh.Tetrahedra = nullptr;
       return false;
     }
@@ -306,7 +335,8 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   const pt::TetrahedraCheck check = pt::CopyTetrahedra(mesh.Tetrahedra, mesh.TetPoints);
   if (!check)
   {
-    vtkErrorMacro("The input cannot be rendered: " << check.Describe() << ".");
+    this->InputError(
+      Message() << "The input cannot be rendered: " << check.Describe() << ".", vol);
     mesh.Tetrahedra = nullptr;
     return false;
   }
@@ -315,7 +345,7 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
     magnitude, mesh.Tetrahedra->GetNumberOfPoints(), mesh.Scalars);
   if (!problem.empty())
   {
-    vtkErrorMacro("Scalars: " << problem << ".");
+    this->InputError(Message() << "Scalars: " << problem << ".", vol);
     mesh.Tetrahedra = nullptr;
     return false;
   }
@@ -339,10 +369,25 @@ bool vtkPTVolumeMapper::UpdateColors(vtkVolume* vol)
   if (!this->Impl->Mesh.UpdateColors(
         property, std::max(property->GetMTime(), this->GetMTime()), model, error))
   {
-    vtkErrorMacro("Bad volume property: " << error << ".");
+    this->InputError(Message() << "Bad volume property: " << error << ".", vol);
     return false;
   }
   return true;
+}
+
+void vtkPTVolumeMapper::InputError(const std::string& message, vtkVolume* vol)
+{
+  vtkDataSet* input = this->GetDataSetInput();
+  vtkVolumeProperty* property = vol ? vol->GetProperty() : nullptr;
+  const std::string said = message + "|" + std::to_string(this->GetMTime()) + "|" +
+    std::to_string(input ? input->GetMTime() : 0) + "|" +
+    std::to_string(property ? property->GetMTime() : 0);
+  if (said == this->Impl->LastInputError)
+  {
+    return;
+  }
+  this->Impl->LastInputError = said;
+  vtkErrorMacro(<< message);
 }
 
 vtkPTMPVOSort* vtkPTVolumeMapper::GetMPVOSort()

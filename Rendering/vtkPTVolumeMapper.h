@@ -49,7 +49,8 @@
 #include "vtkPTRenderingModule.h" // For export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
-#include <memory> // For std::unique_ptr
+#include <memory>
+#include <string> // For std::unique_ptr
 
 class vtkImageData;
 class vtkOpenGLRenderWindow;
@@ -328,6 +329,13 @@ protected:
   bool DrawCells(vtkOpenGLRenderWindow* renWin, pt::CellPass& pass, pt::FrameState& frame);
   bool ContinueFrame(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction);
   void SetCellCounts(const pt::CellCounts& counts);
+  /**
+   * An error in the input or the volume property, through vtkErrorMacro
+   * once per cause: the same message again only once the input, the
+   * property or the mapper changed (ParaView and interactors render many
+   * times a second). A frame that renders forgets the last one.
+   */
+  void InputError(const std::string& message, vtkVolume* vol);
 
 private:
   vtkPTVolumeMapper(const vtkPTVolumeMapper&) = delete;

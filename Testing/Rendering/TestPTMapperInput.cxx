@@ -136,7 +136,28 @@ int main()
   scene.Mapper->SelectScalarArray("noSuchArray");
   scene.Render(tets);
   std::printf("unknown array: %s\n", scene.Log.LastMessage.c_str());
-  EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("noSuchArray") != std::string::npos);
+  EXPECT(scene.Log.Count == 1 && scene.Log.LastMessage.find("noSuchArray") != std::string::npos);
+  // Once per cause: more frames with nothing changed say nothing more (an
+  // interactor renders many a second); a change of the input, the
+  // property or the mapper, and the error is said again.
+  {
+    for (int frame = 0; frame < 5; ++frame)
+    {
+      scene.Window->Render();
+    }
+    std::printf("unknown array, 5 more frames: %d more error(s)\n", scene.Log.Count - 1);
+    EXPECT(scene.Log.Count == 1);
+    tets->Modified();
+    scene.Window->Render();
+    EXPECT(scene.Log.Count == 2);
+    scene.Property->Modified();
+    scene.Window->Render();
+    EXPECT(scene.Log.Count == 3);
+    scene.Mapper->Modified();
+    scene.Window->Render();
+    scene.Window->Render();
+    EXPECT(scene.Log.Count == 4);
+  }
 
   // A component out of range.
   scene.Mapper->SelectScalarArray("RTData");
