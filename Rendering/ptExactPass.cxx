@@ -249,24 +249,31 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner)
 {
   renWin->GetState()->vtkglDisable(GL_DEPTH_TEST);
-  // Every cell's planes, gradient and centroid live in one texture buffer,
-  // 6 texels a cell: past the driver's limit (2^27 texels on llvmpipe,
-  // 22.4 million cells) creating it crashes the driver, so such a mesh is
-  // refused, with one error per mesh.
+  // Every cell's planes, gradient and centroid live in texture buffers of
+  // 6 texels a cell, at most the driver's limit each (2^27 texels on
+  // llvmpipe: 22.4 million cells; creating a larger one crashes it), at
+  // most MaxCellChunks of them: a larger mesh is refused, with one error
+  // per mesh.
   GLint maxTexels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  const long long texels = 6LL * mesh.GetNumberOfCells();
-  if (maxTexels > 0 && texels > maxTexels)
+  const vtkIdType cellsPerChunk = maxTexels > 0 ? maxTexels / 6 : VTK_INT_MAX / 6;
+  const vtkIdType numCells = mesh.GetNumberOfCells();
+  if (numCells > MaxCellChunks * cellsPerChunk)
   {
     if (this->RefusedMesh != mesh.MeshBuiltFrom)
     {
-      vtkErrorWithObjectMacro(owner, "The exact method keeps 6 texels a tetrahedron in one "
-          "texture buffer: " << mesh.GetNumberOfCells() << " tetrahedra need " << texels
-          << ", more than this OpenGL's limit of " << maxTexels << " ("
-          << maxTexels / 6 << " tetrahedra). Render this mesh with the classic method.");
+      vtkErrorWithObjectMacro(owner, "The exact method keeps 6 texels a tetrahedron in at most "
+          << MaxCellChunks << " texture buffers of this OpenGL's limit of " << maxTexels
+          << " texels (" << MaxCellChunks * cellsPerChunk << " tetrahedra); this mesh has "
+          << numCells << ". Render it with the classic method.");
       this->RefusedMesh = mesh.MeshBuiltFrom;
     }
     return nullptr;
+  }
+  if (cellsPerChunk != this->CellsPerChunk)
+  {
+    this->CellsPerChunk = cellsPerChunk;
+    this->Uploaded = false;
   }
   if (this->GeometryBuiltFrom != mesh.WorldBuiltFrom || !this->Uploaded)
   {
@@ -294,8 +301,20 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   program->SetUniformi("opacityModel", this->LinearTau ? 1 : 0);
   program->SetUniformf("maximumOpacity", static_cast<float>(TransferFunction::MaximumOpacity));
 
-  this->CellDataTexture->Activate();
-  program->SetUniformi("tetData", this->CellDataTexture->GetTextureUnit());
+  // Every sampler bound: those of absent chunks to the first one's unit
+  // (never read; two samplers of different types on one unit would be an
+  // error).
+  for (int k = 0; k < this->NumberOfChunks; ++k)
+  {
+    this->CellDataTexture[k]->Activate();
+  }
+  for (int k = 0; k < MaxCellChunks; ++k)
+  {
+    const int chunk = k < this->NumberOfChunks ? k : 0;
+    program->SetUniformi(
+      ("tetData" + std::to_string(k)).c_str(), this->CellDataTexture[chunk]->GetTextureUnit());
+  }
+  program->SetUniformi("cellsPerChunk", static_cast<int>(this->CellsPerChunk));
   this->TransferScalarTexture->Activate();
   program->SetUniformi("tfScalars", this->TransferScalarTexture->GetTextureUnit());
   this->TransferValueTexture->Activate();
@@ -369,47 +388,61 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
     this->ScalarRange[1] = sHi;
     this->TransferBuiltFrom = 0; // its scalars must move with the mapping
   }
-  this->CellData.assign(24 * static_cast<std::size_t>(numTets), 0.0f);
-  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
-    double p[4][3], sv[4];
-    for (vtkIdType c = begin; c < end; ++c)
-    {
-      // The cell's centroid (rounded to float, as the shader sees it) is
-      // the origin of its planes and gradient: the shader's distances to
-      // the planes are then small numbers with all their digits.
-      const vtkIdType* pts = &mesh.TetPoints[4 * c];
-      float centroid[3];
-      for (int k = 0; k < 3; ++k)
+  // A chunk at a time, so that the CPU holds one chunk's copy at most.
+  for (int k = 0; k < this->NumberOfChunks; ++k)
+  {
+    this->CellDataBuffer[k]->ReleaseGraphicsResources();
+    this->CellDataTexture[k]->ReleaseGraphicsResources(renWin);
+  }
+  this->NumberOfChunks = 0;
+  std::vector<float> cellData;
+  for (vtkIdType chunkStart = 0; chunkStart < numTets; chunkStart += this->CellsPerChunk)
+  {
+    const vtkIdType chunkEnd = std::min(numTets, chunkStart + this->CellsPerChunk);
+    cellData.assign(24 * static_cast<std::size_t>(chunkEnd - chunkStart), 0.0f);
+    vtkSMPTools::For(chunkStart, chunkEnd, [&](vtkIdType begin, vtkIdType end) {
+      double p[4][3], sv[4];
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        double sum = 0.0;
-        for (int v = 0; v < 4; ++v)
-        {
-          sum += mesh.World[3 * pts[v] + k];
-        }
-        centroid[k] = static_cast<float>(0.25 * sum - this->Center[k]);
-      }
-      for (int v = 0; v < 4; ++v)
-      {
+        // The cell's centroid (rounded to float, as the shader sees it) is
+        // the origin of its planes and gradient: the shader's distances to
+        // the planes are then small numbers with all their digits.
+        const vtkIdType* pts = &mesh.TetPoints[4 * c];
+        float centroid[3];
         for (int k = 0; k < 3; ++k)
         {
-          p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k] - centroid[k];
+          double sum = 0.0;
+          for (int v = 0; v < 4; ++v)
+          {
+            sum += mesh.World[3 * pts[v] + k];
+          }
+          centroid[k] = static_cast<float>(0.25 * sum - this->Center[k]);
         }
-        sv[v] = (mesh.Scalars[pts[v]] - scalarOrigin) * scalarScale;
+        for (int v = 0; v < 4; ++v)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k] - centroid[k];
+          }
+          sv[v] = (mesh.Scalars[pts[v]] - scalarOrigin) * scalarScale;
+        }
+        TetraGeometry g;
+        if (ComputeTetraGeometry(p, sv, g))
+        {
+          float* out = &cellData[24 * static_cast<std::size_t>(c - chunkStart)];
+          std::copy(&g.Planes[0][0], &g.Planes[0][0] + 16, out);
+          std::copy(g.Gradient, g.Gradient + 4, out + 16);
+          std::copy(centroid, centroid + 3, out + 20);
+        }
       }
-      TetraGeometry g;
-      if (ComputeTetraGeometry(p, sv, g))
-      {
-        float* out = &this->CellData[24 * static_cast<std::size_t>(c)];
-        std::copy(&g.Planes[0][0], &g.Planes[0][0] + 16, out);
-        std::copy(g.Gradient, g.Gradient + 4, out + 16);
-        std::copy(centroid, centroid + 3, out + 20);
-      }
-    }
-  });
-  this->CellDataBuffer->Upload(this->CellData, vtkOpenGLBufferObject::TextureBuffer);
-  this->CellDataTexture->SetContext(renWin);
-  this->CellDataTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(6 * numTets), 4, VTK_FLOAT, this->CellDataBuffer);
+    });
+    const int chunk = this->NumberOfChunks++;
+    this->CellDataBuffer[chunk]->Upload(cellData, vtkOpenGLBufferObject::TextureBuffer);
+    this->CellDataTexture[chunk]->SetContext(renWin);
+    this->CellDataTexture[chunk]->CreateTextureBuffer(
+      static_cast<unsigned int>(6 * (chunkEnd - chunkStart)), 4, VTK_FLOAT,
+      this->CellDataBuffer[chunk]);
+  }
   this->GeometryBuiltFrom = mesh.WorldBuiltFrom;
   this->Uploaded = true;
 }
@@ -655,7 +688,10 @@ void ExactPass::End()
   this->SceneDepth = nullptr;
   this->TransferValueTexture->Deactivate();
   this->TransferScalarTexture->Deactivate();
-  this->CellDataTexture->Deactivate();
+  for (int k = 0; k < this->NumberOfChunks; ++k)
+  {
+    this->CellDataTexture[k]->Deactivate();
+  }
 }
 
 void ExactPass::ReleaseGraphicsResources(vtkWindow* window)
@@ -663,8 +699,12 @@ void ExactPass::ReleaseGraphicsResources(vtkWindow* window)
   this->VAO->ReleaseGraphicsResources();
   this->AttributesBoundFor = nullptr;
   this->VertexBuffer->ReleaseGraphicsResources();
-  this->CellDataBuffer->ReleaseGraphicsResources();
-  this->CellDataTexture->ReleaseGraphicsResources(window);
+  for (int k = 0; k < MaxCellChunks; ++k)
+  {
+    this->CellDataBuffer[k]->ReleaseGraphicsResources();
+    this->CellDataTexture[k]->ReleaseGraphicsResources(window);
+  }
+  this->NumberOfChunks = 0;
   this->TransferScalarBuffer->ReleaseGraphicsResources();
   this->TransferScalarTexture->ReleaseGraphicsResources(window);
   this->TransferValueBuffer->ReleaseGraphicsResources();

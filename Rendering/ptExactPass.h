@@ -62,7 +62,13 @@ private:
   vtkMTimeType GeometryBuiltFrom = 0;      // world points' stamp
   bool Uploaded = false;
   vtkMTimeType RefusedMesh = 0; // the mesh refused as too large (its error said once)
-  std::vector<float> CellData;             // 6 vec4 per cell: ptTetraGeometry about the centroid, centroid
+  // Every cell's 6 texels (ptTetraGeometry about the centroid, centroid) in
+  // up to MaxCellChunks texture buffers of CellsPerChunk cells each, so that
+  // a mesh past one buffer's limit (2^27 texels on llvmpipe: 22.4 million
+  // cells) still renders; the shader picks the chunk (CellTexel).
+  static constexpr int MaxCellChunks = 4;
+  vtkIdType CellsPerChunk = 0;
+  int NumberOfChunks = 0;
   vtkMTimeType TransferBuiltFrom = 0;
   std::vector<float> TransferScalars;      // union of control points
   std::vector<float> TransferValues;       // r, g, b, opacity at each
@@ -79,8 +85,8 @@ private:
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   vtkShaderProgram* AttributesBoundFor = nullptr;
   vtkNew<vtkOpenGLBufferObject> VertexBuffer;
-  vtkNew<vtkOpenGLBufferObject> CellDataBuffer;
-  vtkNew<vtkTextureObject> CellDataTexture;
+  vtkNew<vtkOpenGLBufferObject> CellDataBuffer[MaxCellChunks];
+  vtkNew<vtkTextureObject> CellDataTexture[MaxCellChunks];
   vtkNew<vtkOpenGLBufferObject> TransferScalarBuffer;
   vtkNew<vtkTextureObject> TransferScalarTexture;
   vtkNew<vtkOpenGLBufferObject> TransferValueBuffer;

@@ -16,7 +16,13 @@
 // sub-intervals of optical depth at most 1.
 flat in int vCell;
 
-uniform samplerBuffer tetData;     // 6 texels per cell: 4 planes, gradient, centroid
+// 6 texels per cell: 4 planes, gradient, centroid; cellsPerChunk cells a
+// buffer (one buffer holds at most the driver's limit of texels).
+uniform samplerBuffer tetData0;
+uniform samplerBuffer tetData1;
+uniform samplerBuffer tetData2;
+uniform samplerBuffer tetData3;
+uniform int cellsPerChunk;
 uniform samplerBuffer tfScalars;   // control points (union of colour and opacity)
 uniform samplerBuffer tfValues;    // r, g, b, opacity at each control point
 uniform int tfCount;
@@ -37,6 +43,26 @@ uniform int parallelProjection;
 uniform float nearOffset;          // the clipping planes' distances along viewDirection
 uniform float farOffset;           // from the mesh centre's plane (negative: in front)
 //PT::Output::Dec
+
+// Texel k (0 to 5) of a cell.
+vec4 CellTexel(int cell, int k)
+{
+  int chunk = cell / cellsPerChunk;
+  int texel = 6 * (cell - chunk * cellsPerChunk) + k;
+  if (chunk == 0)
+  {
+    return texelFetch(tetData0, texel);
+  }
+  if (chunk == 1)
+  {
+    return texelFetch(tetData1, texel);
+  }
+  if (chunk == 2)
+  {
+    return texelFetch(tetData2, texel);
+  }
+  return texelFetch(tetData3, texel);
+}
 
 // -ln(1 - a), a in [0, 1): a series for small a, where 1 - a would lose a's digits.
 float MinusLog1m(float a)
@@ -184,7 +210,7 @@ void main()
   // Positions are taken relative to the cell's centroid c, which its planes
   // and gradient are relative to, and distances along the ray from the
   // ray's point o nearest c: all small numbers that keep thin cells' digits.
-  vec3 c = texelFetch(tetData, 6 * cell + 5).xyz;
+  vec3 c = CellTexel(cell, 5).xyz;
   vec3 q = origin - c;
   vec3 o = q - dot(q, dir) * dir; // o - c
 
@@ -193,7 +219,7 @@ void main()
   float tExit = 3.0e38;
   for (int k = 0; k < 4; ++k)
   {
-    vec4 plane = texelFetch(tetData, 6 * cell + k);
+    vec4 plane = CellTexel(cell, k);
     float nd = dot(plane.xyz, dir);
     float dist = dot(plane.xyz, o) + plane.w;
     if (nd > 0.0)
@@ -227,7 +253,7 @@ void main()
     discard;
   }
 
-  vec4 gradient = texelFetch(tetData, 6 * cell + 4);
+  vec4 gradient = CellTexel(cell, 4);
   float sFront = dot(gradient.xyz, o + tEnter * dir) + gradient.w;
   float sBack = dot(gradient.xyz, o + tExit * dir) + gradient.w;
   float length = tExit - tEnter;

@@ -36,9 +36,9 @@ set_tests_properties(PythonPTOrderings PROPERTIES
 
 # The exact method on large meshes (TestPTLargeMeshes.py): cell ids past
 # 2^23 (8.46 million tetrahedra, the built-in scene's with the highest ids,
-# against the reference; about 20 s, 5.3 GB), and a mesh past the texture
-# buffer's limit (22.4 million: one clear error, classic renders it; about
-# 15 s, 3.7 GB).
+# against the reference; about 20 s, 5.3 GB), and a mesh past one texture
+# buffer's limit (22.4 million, the built-in scene's cells in the second
+# buffer, against the reference; about 95 s, 9.6 GB).
 add_test(NAME PythonPTLargeCellIds
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTLargeMeshes.py")
 add_test(NAME PythonPTBeyondTextureLimit

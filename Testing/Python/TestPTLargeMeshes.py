@@ -17,12 +17,12 @@ built-in scene (PSNR >= 50 dB, largest error < 2/255 on the 8-bit images;
 measured 86.0 dB and 1/255 at 128x128; before the fix 30.4 dB and 68/255).
 About 20 s and 5.3 GB here.
 
---beyond-texture-limit: 22.4 million filler tetrahedra, past the texture
+--beyond-texture-limit: 22.4 million filler tetrahedra, past one texture
 buffer's limit for the exact method's 6 texels a cell (2^27 texels on
-llvmpipe: 22,369,621 cells). Creating that buffer crashed the driver
-(SIGSEGV, no error); now the mapper refuses the mesh with one error that
-says why and what to use, draws nothing, and the classic method renders
-the same mesh. Before: SIGSEGV (exit 139). About 15 s and 3.7 GB here.
+llvmpipe: 22,369,621 cells), the built-in scene's cells in the second
+buffer. Creating one such buffer crashed the driver (SIGSEGV, no error);
+then the mapper refused the mesh; now its cells are split over up to four
+buffers and the image must match the reference as above.
 
 Run with /usr/bin/python3 (PYTHONPATH = the build's site-packages) under a
 display. Exit status 0 pass, 1 fail.
@@ -120,15 +120,18 @@ def render(grid, star, method, frames=1):
     return mapper, image, camera, prop, background, errors
 
 
-def high_ids():
-    star, grid = mesh_with_high_ids(1 << 23)
+def against_reference(filler, label):
+    """The built-in scene after `filler` culled tetrahedra, exact method against the reference."""
+    star, grid = mesh_with_high_ids(filler)
     print("mesh: %d tetrahedra, the built-in scene's %d with ids %d to %d"
-          % (grid.GetNumberOfCells(), star.GetNumberOfCells(), 1 << 23,
+          % (grid.GetNumberOfCells(), star.GetNumberOfCells(), filler,
              grid.GetNumberOfCells() - 1))
+    # Two frames: a problem would be said once for the mesh, not once a frame.
     mapper, image, camera, prop, background, errors = render(
-        grid, star, pt.vtkPTVolumeMapper.EXACT)
-    print("exact: %d tetrahedra, %.2f s" % (mapper.GetNumberOfTetrahedra(),
-                                            mapper.GetLastRenderTime()))
+        grid, star, pt.vtkPTVolumeMapper.EXACT, frames=2)
+    print("exact: %d tetrahedra, %.2f s, %d error(s)%s"
+          % (mapper.GetNumberOfTetrahedra(), mapper.GetLastRenderTime(), len(errors),
+             (": " + str(errors[0])) if errors else ""))
     ref = pt.vtkPTReferenceRenderer()
     ref.SetInputData(grid)
     ref.SetScalarArrayName("density")
@@ -146,26 +149,17 @@ def high_ids():
     lit = float((reference > 4).any(axis=2).mean())
     ok = (not errors and mapper.GetNumberOfTetrahedra() == grid.GetNumberOfCells() and lit > 0.1
           and d.psnr >= 50.0 and d.max < 2.0 / 255.0)
-    print("PASS" if ok else "FAIL: the exact image differs from the reference (or nothing drew)")
+    print("PASS" if ok else "FAIL: %s: the exact image differs from the reference (or nothing "
+          "drew)" % label)
     return 0 if ok else 1
+
+
+def high_ids():
+    return against_reference(1 << 23, "cell ids past 2^23")
 
 
 def beyond_texture_limit():
-    star, grid = mesh_with_high_ids(22400000 - 71680)
-    print("mesh: %d tetrahedra" % grid.GetNumberOfCells())
-    # Two frames: the error is said once for the mesh, not once a frame.
-    mapper, image, _, _, _, errors = render(grid, star, pt.vtkPTVolumeMapper.EXACT, frames=2)
-    message = str(errors[0]) if errors else ""
-    print("exact: %d error(s): %s" % (len(errors), message))
-    ok = len(errors) == 1 and "texture buffer" in message and "classic" in message
-    ok = ok and int(image.max()) == 0  # nothing drawn over the black background
-    mapper, image, _, _, _, errors = render(grid, star, pt.vtkPTVolumeMapper.CLASSIC)
-    lit = float((image > 4).any(axis=2).mean())
-    print("classic: %d error(s), %.1f%% of the image lit" % (len(errors), 100 * lit))
-    ok = ok and not errors and lit > 0.1
-    print("PASS" if ok else "FAIL: the mesh past the limit was not refused clearly, "
-          "or classic did not render it")
-    return 0 if ok else 1
+    return against_reference(22400000 - 71680, "past one texture buffer")
 
 
 def main():
