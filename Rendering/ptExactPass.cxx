@@ -10,6 +10,7 @@
 #include "vtkCamera.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -248,24 +249,31 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner)
 {
   renWin->GetState()->vtkglDisable(GL_DEPTH_TEST);
-  // Every cell's planes, gradient and centroid live in one texture buffer,
-  // 6 texels a cell: past the driver's limit (2^27 texels on llvmpipe,
-  // 22.4 million cells) creating it crashes the driver, so such a mesh is
-  // refused, with one error per mesh.
+  // Every cell's planes, gradient and centroid live in texture buffers of
+  // 6 texels a cell, at most the driver's limit each (2^27 texels on
+  // llvmpipe: 22.4 million cells; creating a larger one crashes it), at
+  // most MaxCellChunks of them: a larger mesh is refused, with one error
+  // per mesh.
   GLint maxTexels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  const long long texels = 6LL * mesh.GetNumberOfCells();
-  if (maxTexels > 0 && texels > maxTexels)
+  const vtkIdType cellsPerChunk = maxTexels > 0 ? maxTexels / 6 : VTK_INT_MAX / 6;
+  const vtkIdType numCells = mesh.GetNumberOfCells();
+  if (numCells > MaxCellChunks * cellsPerChunk)
   {
     if (this->RefusedMesh != mesh.MeshBuiltFrom)
     {
-      vtkErrorWithObjectMacro(owner, "The exact method keeps 6 texels a tetrahedron in one "
-          "texture buffer: " << mesh.GetNumberOfCells() << " tetrahedra need " << texels
-          << ", more than this OpenGL's limit of " << maxTexels << " ("
-          << maxTexels / 6 << " tetrahedra). Render this mesh with the classic method.");
+      vtkErrorWithObjectMacro(owner, "The exact method keeps 6 texels a tetrahedron in at most "
+          << MaxCellChunks << " texture buffers of this OpenGL's limit of " << maxTexels
+          << " texels (" << MaxCellChunks * cellsPerChunk << " tetrahedra); this mesh has "
+          << numCells << ". Render it with the classic method.");
       this->RefusedMesh = mesh.MeshBuiltFrom;
     }
     return nullptr;
+  }
+  if (cellsPerChunk != this->CellsPerChunk)
+  {
+    this->CellsPerChunk = cellsPerChunk;
+    this->Uploaded = false;
   }
   if (this->GeometryBuiltFrom != mesh.WorldBuiltFrom || !this->Uploaded)
   {
@@ -285,12 +293,28 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   this->SetCameraUniforms(program, frame);
 
   program->SetUniformi("tfCount", static_cast<int>(this->TransferScalars.size()));
-  program->SetUniformf("unitDistance", static_cast<float>(mesh.Transfer.GetUnitDistance()));
+  // Single precision holds unit distances in [1e-30, 1e30]; beyond them the
+  // extinction of any visible opacity is as good as infinite (or zero)
+  // over a cell either way, and 1e-300 would be 0 (a division by zero).
+  program->SetUniformf("unitDistance",
+    static_cast<float>(std::min(std::max(mesh.Transfer.GetUnitDistance(), 1e-30), 1e30)));
   program->SetUniformi("opacityModel", this->LinearTau ? 1 : 0);
   program->SetUniformf("maximumOpacity", static_cast<float>(TransferFunction::MaximumOpacity));
 
-  this->CellDataTexture->Activate();
-  program->SetUniformi("tetData", this->CellDataTexture->GetTextureUnit());
+  // Every sampler bound: those of absent chunks to the first one's unit
+  // (never read; two samplers of different types on one unit would be an
+  // error).
+  for (int k = 0; k < this->NumberOfChunks; ++k)
+  {
+    this->CellDataTexture[k]->Activate();
+  }
+  for (int k = 0; k < MaxCellChunks; ++k)
+  {
+    const int chunk = k < this->NumberOfChunks ? k : 0;
+    program->SetUniformi(
+      ("tetData" + std::to_string(k)).c_str(), this->CellDataTexture[chunk]->GetTextureUnit());
+  }
+  program->SetUniformi("cellsPerChunk", static_cast<int>(this->CellsPerChunk));
   this->TransferScalarTexture->Activate();
   program->SetUniformi("tfScalars", this->TransferScalarTexture->GetTextureUnit());
   this->TransferValueTexture->Activate();
@@ -303,6 +327,14 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   {
     abuffer->SetUniforms(program);
   }
+  // The fragments clip their segments to the clipping range themselves
+  // (ptExactFS.glsl), exactly; OpenGL's clipping at the near and far planes
+  // would instead cut the covering polygons, whose depths are not the
+  // segments', and under an extreme range (near 1e-300, far 1e300) every
+  // vertex's depth rounds onto the far plane in single precision and may be
+  // clipped. The side planes still clip (they keep w > 0).
+  this->DepthClampWasOn = glIsEnabled(GL_DEPTH_CLAMP) == GL_TRUE;
+  glEnable(GL_DEPTH_CLAMP);
   return program;
 }
 
@@ -328,63 +360,89 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
   {
     this->Center[k] = numPoints > 0 ? 0.5 * (lo[k] + hi[k]) : 0.0;
   }
-  // Scalars, too, reach the GPU about the middle of their range, in double
-  // first: temperatures in kelvin or pressures with a large offset keep
-  // their variation in single precision. The transfer function's scalars
-  // are shifted by the same origin (UploadTransferFunction).
+  // Scalars, too, reach the GPU about the middle of their range and scaled
+  // to [-1, 1], in double first: temperatures in kelvin or pressures with a
+  // large offset keep their variation in single precision, and scalars
+  // near 1e300 or 1e-300 (beyond single precision's range) their values.
+  // The transfer function's scalars are mapped the same way
+  // (UploadTransferFunction).
   double sLo = VTK_DOUBLE_MAX, sHi = -VTK_DOUBLE_MAX;
   for (double v : mesh.Scalars)
   {
     sLo = std::min(sLo, v);
     sHi = std::max(sHi, v);
   }
-  const double scalarOrigin = mesh.Scalars.empty() ? 0.0 : 0.5 * (sLo + sHi);
-  if (scalarOrigin != this->ScalarOrigin)
+  if (mesh.Scalars.empty())
+  {
+    sLo = sHi = 0.0;
+  }
+  const double scalarOrigin = 0.5 * sLo + 0.5 * sHi; // no overflow near the double's limits
+  const double halfRange = 0.5 * sHi - 0.5 * sLo;
+  const double scalarScale = halfRange > 0.0 && std::isfinite(1.0 / halfRange) ? 1.0 / halfRange : 1.0;
+  if (scalarOrigin != this->ScalarOrigin || scalarScale != this->ScalarScale ||
+    sLo != this->ScalarRange[0] || sHi != this->ScalarRange[1])
   {
     this->ScalarOrigin = scalarOrigin;
-    this->TransferBuiltFrom = 0; // its scalars must move with the origin
+    this->ScalarScale = scalarScale;
+    this->ScalarRange[0] = sLo;
+    this->ScalarRange[1] = sHi;
+    this->TransferBuiltFrom = 0; // its scalars must move with the mapping
   }
-  this->CellData.assign(24 * static_cast<std::size_t>(numTets), 0.0f);
-  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
-    double p[4][3], sv[4];
-    for (vtkIdType c = begin; c < end; ++c)
-    {
-      // The cell's centroid (rounded to float, as the shader sees it) is
-      // the origin of its planes and gradient: the shader's distances to
-      // the planes are then small numbers with all their digits.
-      const vtkIdType* pts = &mesh.TetPoints[4 * c];
-      float centroid[3];
-      for (int k = 0; k < 3; ++k)
+  // A chunk at a time, so that the CPU holds one chunk's copy at most.
+  for (int k = 0; k < this->NumberOfChunks; ++k)
+  {
+    this->CellDataBuffer[k]->ReleaseGraphicsResources();
+    this->CellDataTexture[k]->ReleaseGraphicsResources(renWin);
+  }
+  this->NumberOfChunks = 0;
+  std::vector<float> cellData;
+  for (vtkIdType chunkStart = 0; chunkStart < numTets; chunkStart += this->CellsPerChunk)
+  {
+    const vtkIdType chunkEnd = std::min(numTets, chunkStart + this->CellsPerChunk);
+    cellData.assign(24 * static_cast<std::size_t>(chunkEnd - chunkStart), 0.0f);
+    vtkSMPTools::For(chunkStart, chunkEnd, [&](vtkIdType begin, vtkIdType end) {
+      double p[4][3], sv[4];
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        double sum = 0.0;
-        for (int v = 0; v < 4; ++v)
-        {
-          sum += mesh.World[3 * pts[v] + k];
-        }
-        centroid[k] = static_cast<float>(0.25 * sum - this->Center[k]);
-      }
-      for (int v = 0; v < 4; ++v)
-      {
+        // The cell's centroid (rounded to float, as the shader sees it) is
+        // the origin of its planes and gradient: the shader's distances to
+        // the planes are then small numbers with all their digits.
+        const vtkIdType* pts = &mesh.TetPoints[4 * c];
+        float centroid[3];
         for (int k = 0; k < 3; ++k)
         {
-          p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k] - centroid[k];
+          double sum = 0.0;
+          for (int v = 0; v < 4; ++v)
+          {
+            sum += mesh.World[3 * pts[v] + k];
+          }
+          centroid[k] = static_cast<float>(0.25 * sum - this->Center[k]);
         }
-        sv[v] = mesh.Scalars[pts[v]] - scalarOrigin;
+        for (int v = 0; v < 4; ++v)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k] - centroid[k];
+          }
+          sv[v] = (mesh.Scalars[pts[v]] - scalarOrigin) * scalarScale;
+        }
+        TetraGeometry g;
+        if (ComputeTetraGeometry(p, sv, g))
+        {
+          float* out = &cellData[24 * static_cast<std::size_t>(c - chunkStart)];
+          std::copy(&g.Planes[0][0], &g.Planes[0][0] + 16, out);
+          std::copy(g.Gradient, g.Gradient + 4, out + 16);
+          std::copy(centroid, centroid + 3, out + 20);
+        }
       }
-      TetraGeometry g;
-      if (ComputeTetraGeometry(p, sv, g))
-      {
-        float* out = &this->CellData[24 * static_cast<std::size_t>(c)];
-        std::copy(&g.Planes[0][0], &g.Planes[0][0] + 16, out);
-        std::copy(g.Gradient, g.Gradient + 4, out + 16);
-        std::copy(centroid, centroid + 3, out + 20);
-      }
-    }
-  });
-  this->CellDataBuffer->Upload(this->CellData, vtkOpenGLBufferObject::TextureBuffer);
-  this->CellDataTexture->SetContext(renWin);
-  this->CellDataTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(6 * numTets), 4, VTK_FLOAT, this->CellDataBuffer);
+    });
+    const int chunk = this->NumberOfChunks++;
+    this->CellDataBuffer[chunk]->Upload(cellData, vtkOpenGLBufferObject::TextureBuffer);
+    this->CellDataTexture[chunk]->SetContext(renWin);
+    this->CellDataTexture[chunk]->CreateTextureBuffer(
+      static_cast<unsigned int>(6 * (chunkEnd - chunkStart)), 4, VTK_FLOAT,
+      this->CellDataBuffer[chunk]);
+  }
   this->GeometryBuiltFrom = mesh.WorldBuiltFrom;
   this->Uploaded = true;
 }
@@ -406,14 +464,30 @@ void ExactPass::UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const Mesh
   const TransferFunction tf = mesh.Transfer.IsColorSampled()
     ? mesh.Transfer.WithColorWithin(ColorFitTolerance)
     : mesh.Transfer;
-  const std::vector<double> nodes = tf.LinearPieceBreaks();
+  // Only the part over the mesh's scalar range is ever evaluated (a cell's
+  // scalars interpolate its vertices'): the nodes inside it and the
+  // function's values at its ends, so that no node's mapped scalar
+  // overflows single precision however far outside the range it lies.
+  std::vector<double> nodes{ this->ScalarRange[0] };
+  for (double x : tf.LinearPieceBreaks())
+  {
+    if (x > this->ScalarRange[0] && x < this->ScalarRange[1])
+    {
+      nodes.push_back(x);
+    }
+  }
+  if (this->ScalarRange[1] > this->ScalarRange[0])
+  {
+    nodes.push_back(this->ScalarRange[1]);
+  }
   this->TransferScalars.clear();
   this->TransferValues.clear();
   for (double x : nodes)
   {
     double rgb[3];
     tf.Color(x, rgb);
-    this->TransferScalars.push_back(static_cast<float>(x - this->ScalarOrigin));
+    this->TransferScalars.push_back(
+      static_cast<float>((x - this->ScalarOrigin) * this->ScalarScale));
     this->TransferValues.push_back(static_cast<float>(rgb[0]));
     this->TransferValues.push_back(static_cast<float>(rgb[1]));
     this->TransferValues.push_back(static_cast<float>(rgb[2]));
@@ -448,51 +522,129 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
   cam->GetPosition(position);
   cam->GetDirectionOfProjection(dop);
   cam->GetClippingRange(range);
-  // Each fragment's own ray, as a matrix applied to (NDC x, NDC y, 1): the
-  // near-plane point unprojects to h = x C0 + y C1 + (C3 - C2) (C: columns
-  // of clipToWorld). Under perspective the direction from the eye,
-  // h.xyz - eye h.w, is linear in (x, y, 1); under parallel projection the
-  // ray's origin h.xyz / h.w is (h.w is constant). Computed in double.
+  // Each fragment's own ray, as two matrices applied to (NDC x, NDC y, 1),
+  // computed in double; positions relative to the mesh centre. The
+  // near-plane point of a pixel unprojects to h = x C0 + y C1 + (C3 - C2)
+  // (C: columns of clipToWorld), h.w the same for every pixel. Perspective:
+  // the direction from the eye, d = h.xyz - eye h.w, is linear in
+  // (x, y, 1), and d . v is constant (v: the direction of projection; the
+  // near plane is normal to it), so the ray's crossing of the plane through
+  // the mesh centre normal to v, eye - d (eye . v) / (d . v), is linear too.
+  // Parallel: the near-plane point h.xyz / h.w is linear; moved along v
+  // onto that plane it still is. The shader's ray starts at that crossing,
+  // near the mesh, not at an eye that may be a million units away, whose
+  // digits the ray's closest point to a cell would lose in single precision.
+  // The rays do not depend on the clipping range, but an extreme range makes
+  // the projection singular even in double (near 1e-300 and far 1e300: its
+  // z and w rows agree), so they are taken from a copy of the camera with
+  // a moderate one.
   {
     const bool parallel = cam->GetParallelProjection() != 0;
     const double eyeRel[3] = { position[0] - this->Center[0], position[1] - this->Center[1],
       position[2] - this->Center[2] };
+    vtkNew<vtkCamera> rayCamera;
+    rayCamera->DeepCopy(cam);
+    rayCamera->SetClippingRange(0.5 * cam->GetDistance(), 2.0 * cam->GetDistance());
+    const double aspect =
+      frame.Size[1] > 0 ? static_cast<double>(frame.Size[0]) / frame.Size[1] : 1.0;
+    double rayWorldToClip[16], rayClipToWorld[16];
+    vtkMatrix4x4::Multiply4x4(
+      rayCamera->GetCompositeProjectionTransformMatrix(aspect, -1, 1)->GetData(), shift,
+      rayWorldToClip);
+    vtkMatrix4x4::Invert(rayWorldToClip, rayClipToWorld);
     double column[3][4];
     for (int r = 0; r < 4; ++r)
     {
-      column[0][r] = clipToWorld[4 * r + 0];
-      column[1][r] = clipToWorld[4 * r + 1];
-      column[2][r] = clipToWorld[4 * r + 3] - clipToWorld[4 * r + 2];
+      column[0][r] = rayClipToWorld[4 * r + 0];
+      column[1][r] = rayClipToWorld[4 * r + 1];
+      column[2][r] = rayClipToWorld[4 * r + 3] - rayClipToWorld[4 * r + 2];
     }
-    double ray[3][3];
+    double direction[3][3]; // perspective: h.xyz - eye h.w
+    double origin[3][3];    // the crossing of the mesh centre's plane
     for (int c = 0; c < 3; ++c)
     {
       for (int k = 0; k < 3; ++k)
       {
-        ray[c][k] = parallel ? column[c][k] / column[2][3] : column[c][k] - eyeRel[k] * column[c][3];
+        direction[c][k] = column[c][k] - eyeRel[k] * column[c][3];
+      }
+    }
+    // Any positive multiple of the direction serves (the shader normalises
+    // it, and the crossing below does not depend on it): scaled to at most 1,
+    // as an extreme clipping range (near 1e-300) makes clipToWorld's entries
+    // overflow single precision.
+    double largest = 0.0;
+    for (const auto& col : direction)
+    {
+      for (double v : col)
+      {
+        largest = std::max(largest, std::abs(v));
+      }
+    }
+    if (largest > 0.0 && std::isfinite(largest))
+    {
+      for (auto& col : direction)
+      {
+        for (double& v : col)
+        {
+          v /= largest;
+        }
+      }
+    }
+    if (parallel)
+    {
+      // Near-plane points h.xyz / h.w, moved along the view onto the plane.
+      for (int c = 0; c < 3; ++c)
+      {
+        double p[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          p[k] = column[c][k] / column[2][3];
+        }
+        // (The x and y columns are normal to v already: this keeps them.)
+        const double along = vtkMath::Dot(p, dop);
+        for (int k = 0; k < 3; ++k)
+        {
+          origin[c][k] = p[k] - along * dop[k];
+        }
+      }
+    }
+    else
+    {
+      const double dv = vtkMath::Dot(direction[2], dop);
+      const double scale = dv != 0.0 ? -vtkMath::Dot(eyeRel, dop) / dv : 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          origin[c][k] = scale * direction[c][k] + (c == 2 ? eyeRel[k] : 0.0);
+        }
       }
     }
     // The direction must point away from the eye (h.w's sign is the inverse's choice).
-    const double sign = (!parallel && vtkMath::Dot(ray[2], dop) < 0.0) ? -1.0 : 1.0;
-    float rayGL[9];
+    const double sign = (!parallel && vtkMath::Dot(direction[2], dop) < 0.0) ? -1.0 : 1.0;
+    float directionGL[9], originGL[9];
     for (int c = 0; c < 3; ++c)
     {
       for (int k = 0; k < 3; ++k)
       {
-        rayGL[3 * c + k] = static_cast<float>(sign * ray[c][k]);
+        directionGL[3 * c + k] = static_cast<float>(sign * direction[c][k]);
+        originGL[3 * c + k] = static_cast<float>(origin[c][k]);
       }
     }
-    program->SetUniformMatrix3x3("pixelRay", rayGL);
+    program->SetUniformMatrix3x3("pixelDirection", directionGL);
+    program->SetUniformMatrix3x3("pixelOrigin", originGL);
   }
-  const float eyeRelative[3] = { static_cast<float>(position[0] - this->Center[0]),
-    static_cast<float>(position[1] - this->Center[1]),
-    static_cast<float>(position[2] - this->Center[2]) };
+  // The clipping planes' distances along v from the mesh centre's plane:
+  // differences of large numbers when the eye is far, taken in double.
+  const double centerRel[3] = { this->Center[0] - position[0], this->Center[1] - position[1],
+    this->Center[2] - position[2] };
   const float viewDirection[3] = { static_cast<float>(dop[0]), static_cast<float>(dop[1]),
     static_cast<float>(dop[2]) };
-  program->SetUniform3f("eye", eyeRelative);
   program->SetUniform3f("viewDirection", viewDirection);
+  const double centerDepth = vtkMath::Dot(centerRel, dop);
+  program->SetUniformf("nearOffset", static_cast<float>(range[0] - centerDepth));
+  program->SetUniformf("farOffset", static_cast<float>(range[1] - centerDepth));
   program->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
-  program->SetUniformf("nearDistance", static_cast<float>(range[0]));
   const float viewport[4] = { 0.0f, 0.0f, static_cast<float>(frame.Size[0]),
     static_cast<float>(frame.Size[1]) };
   program->SetUniform4f("viewport", viewport);
@@ -528,11 +680,18 @@ void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
 
 void ExactPass::End()
 {
+  if (!this->DepthClampWasOn)
+  {
+    glDisable(GL_DEPTH_CLAMP);
+  }
   this->SceneDepth->Deactivate();
   this->SceneDepth = nullptr;
   this->TransferValueTexture->Deactivate();
   this->TransferScalarTexture->Deactivate();
-  this->CellDataTexture->Deactivate();
+  for (int k = 0; k < this->NumberOfChunks; ++k)
+  {
+    this->CellDataTexture[k]->Deactivate();
+  }
 }
 
 void ExactPass::ReleaseGraphicsResources(vtkWindow* window)
@@ -540,8 +699,12 @@ void ExactPass::ReleaseGraphicsResources(vtkWindow* window)
   this->VAO->ReleaseGraphicsResources();
   this->AttributesBoundFor = nullptr;
   this->VertexBuffer->ReleaseGraphicsResources();
-  this->CellDataBuffer->ReleaseGraphicsResources();
-  this->CellDataTexture->ReleaseGraphicsResources(window);
+  for (int k = 0; k < MaxCellChunks; ++k)
+  {
+    this->CellDataBuffer[k]->ReleaseGraphicsResources();
+    this->CellDataTexture[k]->ReleaseGraphicsResources(window);
+  }
+  this->NumberOfChunks = 0;
   this->TransferScalarBuffer->ReleaseGraphicsResources();
   this->TransferScalarTexture->ReleaseGraphicsResources(window);
   this->TransferValueBuffer->ReleaseGraphicsResources();
