@@ -8,6 +8,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -16,6 +17,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -252,6 +254,83 @@ vtkSmartPointer<vtkDataSet> AverageCellScalarsToPoints(vtkDataSet* input, vtkDat
     return nullptr;
   }
   return averaged;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkUnstructuredGrid> WithoutNonFiniteCells(vtkUnstructuredGrid* tets,
+  std::vector<double>& scalars, std::vector<vtkIdType>& tetPoints, vtkIdType& removed)
+{
+  removed = 0;
+  const vtkIdType numPoints = tets->GetNumberOfPoints();
+  const vtkIdType numCells = static_cast<vtkIdType>(tetPoints.size() / 4);
+  std::vector<double> xyz;
+  CopyPoints(tets, xyz);
+  std::vector<unsigned char> bad(static_cast<std::size_t>(numPoints), 0);
+  std::atomic<vtkIdType> badPoints(0);
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType found = 0;
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const double* p = &xyz[3 * i];
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) ||
+        !std::isfinite(scalars[i]))
+      {
+        bad[i] = 1;
+        ++found;
+      }
+    }
+    badPoints += found;
+  });
+  if (badPoints == 0)
+  {
+    return tets;
+  }
+  // The cells kept, in their order.
+  std::vector<vtkIdType> kept;
+  kept.reserve(tetPoints.size());
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    const vtkIdType* ids = &tetPoints[4 * c];
+    if (bad[ids[0]] || bad[ids[1]] || bad[ids[2]] || bad[ids[3]])
+    {
+      ++removed;
+      continue;
+    }
+    kept.insert(kept.end(), ids, ids + 4);
+  }
+  // Every bad point takes a kept point's place (the first kept cell's first
+  // vertex, or, with no cell kept, the origin and scalar 0).
+  const vtkIdType stand = kept.empty() ? -1 : kept[0];
+  const double standIn[4] = { stand < 0 ? 0.0 : xyz[3 * stand], stand < 0 ? 0.0 : xyz[3 * stand + 1],
+    stand < 0 ? 0.0 : xyz[3 * stand + 2], stand < 0 ? 0.0 : scalars[stand] };
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numPoints);
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    if (bad[i])
+    {
+      std::copy(standIn, standIn + 3, &xyz[3 * i]);
+      scalars[i] = standIn[3];
+    }
+    points->SetPoint(i, &xyz[3 * i]);
+  }
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(static_cast<vtkIdType>(kept.size() / 4) + 1);
+  for (vtkIdType c = 0; c < offsets->GetNumberOfTuples(); ++c)
+  {
+    offsets->SetValue(c, 4 * c);
+  }
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(kept.size()));
+  std::copy(kept.begin(), kept.end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  auto result = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  result->SetPoints(points);
+  result->SetCells(VTK_TETRA, cells);
+  tetPoints.swap(kept);
+  return result;
 }
 
 } // namespace pt

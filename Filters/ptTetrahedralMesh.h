@@ -33,6 +33,7 @@
 
 class vtkDataArray;
 class vtkDataSet;
+class vtkUnstructuredGrid;
 
 namespace pt
 {
@@ -82,6 +83,24 @@ VTKPTFILTERS_EXPORT void CopyPoints(vtkDataSet* input, std::vector<double>& xyz)
  */
 VTKPTFILTERS_EXPORT std::string CopyScalars(vtkDataArray* array, int component, bool magnitude,
   vtkIdType numberOfPoints, std::vector<double>& scalars);
+
+/**
+ * The tetrahedra that can be integrated: those whose 4 points have finite
+ * coordinates and finite scalars (`scalars`, one per point). A NaN or an
+ * infinity has no colour, no extinction and no place on screen, so a cell
+ * touching one is dropped (every consumer drops it the same way; the
+ * caller says how many, once). Returns `tets` itself, `removed` 0, when
+ * every cell can be; else a new grid of the other cells on a copy of the
+ * points, in which every point that had a non-finite coordinate or scalar
+ * (no kept cell uses it) gets a kept point's coordinates and scalar (in
+ * `scalars` too), so that bounds, ranges and sorts over all points see
+ * finite values only; its point data is not kept. `tetPoints` must be
+ * CopyTetrahedra's of `tets`, and becomes the result's. `tets` is never
+ * modified.
+ */
+VTKPTFILTERS_EXPORT vtkSmartPointer<vtkUnstructuredGrid> WithoutNonFiniteCells(
+  vtkUnstructuredGrid* tets, std::vector<double>& scalars, std::vector<vtkIdType>& tetPoints,
+  vtkIdType& removed);
 
 /**
  * The cell array `cellScalars` of `input` averaged to its points

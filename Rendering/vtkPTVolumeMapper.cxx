@@ -12,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -262,6 +263,7 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   mesh.Tetrahedra = nullptr;
   mesh.ColorsBuiltFrom = 0;
   mesh.WorldBuiltFrom = 0;
+  this->NumberOfNonFiniteCells = 0;
 
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
@@ -349,6 +351,17 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
     mesh.Tetrahedra = nullptr;
     return false;
   }
+  // Cells touching a NaN or an infinity are dropped (ptTetrahedralMesh.h),
+  // said once for this input.
+  mesh.Tetrahedra = pt::WithoutNonFiniteCells(
+    mesh.Tetrahedra, mesh.Scalars, mesh.TetPoints, this->NumberOfNonFiniteCells);
+  if (this->NumberOfNonFiniteCells > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfNonFiniteCells << " of the "
+                    << this->NumberOfNonFiniteCells + mesh.Tetrahedra->GetNumberOfCells()
+                    << " tetrahedra have a vertex with a non-finite coordinate or scalar (NaN or "
+                       "infinity); they are not drawn.");
+  }
 
   mesh.MeshInput = input;
   mesh.MeshBuiltFrom = input->GetMTime();
@@ -388,6 +401,45 @@ void vtkPTVolumeMapper::InputError(const std::string& message, vtkVolume* vol)
   }
   this->Impl->LastInputError = said;
   vtkErrorMacro(<< message);
+}
+
+double* vtkPTVolumeMapper::GetBounds()
+{
+  double* bounds = this->Superclass::GetBounds();
+  vtkDataSet* input = this->GetDataSetInput();
+  if (!input || bounds != this->Bounds ||
+    std::all_of(bounds, bounds + 6, [](double b) { return std::isfinite(b); }))
+  {
+    return bounds;
+  }
+  // Some coordinate is not finite: the box of the finite points.
+  vtkMath::UninitializeBounds(this->Bounds);
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool any = false;
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+      any = true;
+    }
+  }
+  if (any)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Bounds[2 * k] = lo[k];
+      this->Bounds[2 * k + 1] = hi[k];
+    }
+  }
+  return this->Bounds;
 }
 
 vtkPTMPVOSort* vtkPTVolumeMapper::GetMPVOSort()
@@ -664,7 +716,8 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->LastRenderTime << "\n";
   os << indent << "Tetrahedra: " << this->NumberOfTetrahedra << ", triangles drawn "
      << this->NumberOfTrianglesDrawn << ", behind the eye " << this->NumberOfCellsBehindEye
-     << ", degenerate " << this->NumberOfDegenerateCells << ", transparent "
+     << ", degenerate " << this->NumberOfDegenerateCells << ", non-finite "
+     << this->NumberOfNonFiniteCells << ", transparent "
      << this->NumberOfTransparentCells << ", outside the view " << this->NumberOfCellsOutsideView
      << "\n";
 }

@@ -270,7 +270,22 @@ public:
   vtkIdType GetNumberOfCellsOutsideView() const { return this->NumberOfCellsOutsideView; }
   /// Tetrahedra with zero volume or no projected area (class "degenerate").
   vtkIdType GetNumberOfDegenerateCells() const { return this->NumberOfDegenerateCells; }
+  /**
+   * Tetrahedra of the input dropped because a vertex has a non-finite
+   * coordinate or scalar (NaN, infinity): they have no colour, extinction
+   * or place on screen. Counted once per input, with one warning; not among
+   * GetNumberOfTetrahedra. The reference renderer drops the same cells.
+   */
+  vtkIdType GetNumberOfNonFiniteCells() const { return this->NumberOfNonFiniteCells; }
   ///@}
+
+  /**
+   * The input's bounds over its finite points: a NaN or infinite coordinate
+   * (whose cells are not drawn) would make the renderer's ResetCamera fit
+   * an infinite box and show nothing.
+   */
+  double* GetBounds() override;
+  using Superclass::GetBounds;
 
   /**
    * True when the last Render stopped early. After each batch of cells
@@ -318,6 +333,7 @@ protected:
   vtkIdType NumberOfTransparentCells = 0;
   vtkIdType NumberOfCellsOutsideView = 0;
   vtkIdType NumberOfDegenerateCells = 0;
+  vtkIdType NumberOfNonFiniteCells = 0;
   bool LastRenderAborted = false;
 
   // The stages of Render, in order; the passes they use are internal

@@ -70,7 +70,9 @@ Mesh ReadMesh(const Options& opt, Diagnostics& diagnostics, std::ostream& report
     diagnostics.Note(mesh.ScalarLabel +
       " is cell data; the mapper averages it to the points (CellScalarsToPoints)");
   }
-  scalars.Array->GetRange(mesh.Range, components == 1 ? 0 : opt.Component);
+  // Over the finite values: one NaN or infinity must not make the default
+  // transfer function's range (the mapper drops the cells touching it).
+  scalars.Array->GetFiniteRange(mesh.Range, components == 1 ? 0 : opt.Component);
   return mesh;
 }
 

@@ -1,9 +1,10 @@
-// pt::CopyTetrahedra, CopyPoints, CopyScalars and AverageCellScalarsToPoints
-// (Filters/ptTetrahedralMesh.h), the one extraction every consumer of a
-// tetrahedral mesh calls: what it copies, and what it refuses with which
-// problem, on meshes a reader or ParaView can hand over (a cell that is not
-// a tetrahedron, a point id out of range, a scalar array too short, a
-// component that does not exist). Plain executable, no OpenGL.
+// pt::CopyTetrahedra, CopyPoints, CopyScalars, WithoutNonFiniteCells and
+// AverageCellScalarsToPoints (Filters/ptTetrahedralMesh.h), the one
+// extraction every consumer of a tetrahedral mesh calls: what it copies, and
+// what it refuses or drops with which problem, on meshes a reader or
+// ParaView can hand over (a cell that is not a tetrahedron, a point id out
+// of range, a scalar array too short, a component that does not exist, a
+// NaN or an infinity). Plain executable, no OpenGL.
 #include "ptTestSupport.h"
 #include "ptTetrahedralMesh.h"
 
@@ -149,6 +150,39 @@ int main()
     Check(ug->GetMTime() == before && ug->GetPointData()->GetNumberOfArrays() == 0 &&
         ug->GetCellData()->GetArray("c") == c,
       "the input is not modified");
+  }
+  // Non-finite values: the cells touching them dropped, every point finite.
+  {
+    vtkNew<vtkUnstructuredGrid> ug = TwoTetrahedra(false);
+    std::vector<vtkIdType> ids;
+    pt::CopyTetrahedra(ug, ids);
+    std::vector<double> s = { 0.0, 1.0, 2.0, 3.0, 4.0 };
+    vtkIdType removed = -1;
+    Check(pt::WithoutNonFiniteCells(ug, s, ids, removed) == ug.GetPointer() && removed == 0,
+      "finite: the same grid, nothing removed");
+    // Point 0 (only in the first cell) NaN: the second cell is kept.
+    s[0] = std::nan("");
+    vtkSmartPointer<vtkUnstructuredGrid> kept = pt::WithoutNonFiniteCells(ug, s, ids, removed);
+    Check(kept != ug.GetPointer() && removed == 1 && kept->GetNumberOfCells() == 1 &&
+        kept->GetNumberOfPoints() == 5 && ids == std::vector<vtkIdType>({ 1, 2, 3, 4 }),
+      "scalar 0 NaN: the first cell removed, the second kept");
+    double p0[3];
+    kept->GetPoint(0, p0);
+    Check(s[0] == s[1] && p0[0] == 1.0 && p0[1] == 0.0 && p0[2] == 0.0,
+      "the NaN point takes the first kept point's place");
+    double input0[3];
+    ug->GetPoint(0, input0);
+    Check(ug->GetNumberOfCells() == 2 && input0[0] == 0.0 && input0[1] == 0.0 && input0[2] == 0.0,
+      "the input is not modified");
+    // An infinite coordinate on a point of both cells: nothing kept.
+    pt::CopyTetrahedra(ug, ids);
+    s = { 0.0, 1.0, 2.0, 3.0, 4.0 };
+    ug->GetPoints()->SetPoint(2, 0.0, HUGE_VAL, 0.0);
+    kept = pt::WithoutNonFiniteCells(ug, s, ids, removed);
+    double p2[3];
+    kept->GetPoint(2, p2);
+    Check(removed == 2 && kept->GetNumberOfCells() == 0 && ids.empty() && std::isfinite(p2[1]),
+      "an infinite coordinate in both cells: both removed, every point finite");
   }
   return pttest::ExitCode();
 }

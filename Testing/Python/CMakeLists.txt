@@ -34,6 +34,14 @@ add_test(NAME PythonPTOrderings
 set_tests_properties(PythonPTOrderings PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;ordering" TIMEOUT 600)
 
+# Non-finite values (NaN, infinities) in scalars and coordinates: the cells
+# they touch dropped, counted, said once, by both methods and ptrender.
+add_test(NAME PythonPTNonFinite
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTNonFinite.py"
+    $<$<BOOL:${PT_BUILD_PTRENDER}>:--ptrender> $<$<BOOL:${PT_BUILD_PTRENDER}>:$<TARGET_FILE:ptrender>>)
+set_tests_properties(PythonPTNonFinite PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
 # The exact method on large meshes (TestPTLargeMeshes.py): cell ids past
 # 2^23 (8.46 million tetrahedra, the built-in scene's with the highest ids,
 # against the reference; about 20 s, 5.3 GB), and a mesh past one texture
