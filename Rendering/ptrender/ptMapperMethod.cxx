@@ -164,7 +164,8 @@ std::string MapperMethod::FramesLine(int frames) const
   line["cells_not_drawn"] = { { "transparent", mapper->GetNumberOfTransparentCells() },
     { "outside_view", mapper->GetNumberOfCellsOutsideView() },
     { "behind_eye", mapper->GetNumberOfCellsBehindEye() },
-    { "degenerate", mapper->GetNumberOfDegenerateCells() } };
+    { "degenerate", mapper->GetNumberOfDegenerateCells() },
+    { "non_finite", mapper->GetNumberOfNonFiniteCells() } };
   line["cells_in_cycles"] = mapper->GetLastNumberOfCellsInCycles();
   line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
