@@ -525,7 +525,12 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
   }
   if (impl.Context && impl.Context != renWin)
   {
+    // A mapper shared by two windows: the other context's objects are
+    // released in that context (deleting them in this one raised GL errors
+    // every other frame), then this one is current again.
+    impl.Context->MakeCurrent();
     this->ReleaseGraphicsResources(impl.Context);
+    renWin->MakeCurrent();
   }
   impl.Context = renWin;
   if (frame.Size[0] <= 0 || frame.Size[1] <= 0)

@@ -42,6 +42,12 @@ add_test(NAME PythonPTNonFinite
 set_tests_properties(PythonPTNonFinite PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
 
+# One mapper in two render windows: no GL errors, the same images.
+add_test(NAME PythonPTSharedMapper
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTSharedMapper.py")
+set_tests_properties(PythonPTSharedMapper PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
 # The exact method on large meshes (TestPTLargeMeshes.py): cell ids past
 # 2^23 (8.46 million tetrahedra, the built-in scene's with the highest ids,
 # against the reference; about 20 s, 5.3 GB), and a mesh past one texture
