@@ -8,10 +8,12 @@
 #include "ptRenderTarget.h"
 #include "ptTetrahedralMesh.h"
 
+#include "vtkCellTypes.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -319,6 +321,25 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   }
   else
   {
+    // Polygonal data, lines, vertices: nothing has a volume (said here once,
+    // not by the tetrahedralizer on every frame).
+    vtkNew<vtkCellTypes> types;
+    pointSource->GetCellTypes(types);
+    bool anyVolume = false;
+    for (vtkIdType t = 0; t < types->GetNumberOfTypes() && !anyVolume; ++t)
+    {
+      anyVolume = vtkCellTypes::GetDimension(types->GetCellType(t)) == 3;
+    }
+    if (!anyVolume && pointSource->GetNumberOfCells() > 0)
+    {
+      this->InputError(Message() << "The input has no 3-D cells: its "
+                                 << pointSource->GetNumberOfCells()
+                                 << " cells are points, lines or polygons, which have no volume "
+                                    "to render (a "
+                                 << pointSource->GetClassName() << ").",
+        vol);
+      return false;
+    }
     vtkNew<vtkPTTetrahedralize> tetrahedralize;
     tetrahedralize->SetInputData(pointSource);
     tetrahedralize->Update();
@@ -401,6 +422,20 @@ void vtkPTVolumeMapper::InputError(const std::string& message, vtkVolume* vol)
   }
   this->Impl->LastInputError = said;
   vtkErrorMacro(<< message);
+}
+
+void vtkPTVolumeMapper::SetInputData(vtkDataSet* input)
+{
+  this->SetInputDataInternal(0, input);
+}
+
+int vtkPTVolumeMapper::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  // Without an input Render says so once (InputError); the executive would
+  // say it on every update.
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
 }
 
 double* vtkPTVolumeMapper::GetBounds()

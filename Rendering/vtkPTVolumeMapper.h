@@ -52,7 +52,9 @@
 #include <memory>
 #include <string> // For std::unique_ptr
 
+class vtkDataSet;
 class vtkImageData;
+class vtkInformation;
 class vtkOpenGLRenderWindow;
 class vtkPTMPVOSort;
 class vtkShaderProgram;
@@ -288,6 +290,16 @@ public:
   using Superclass::GetBounds;
 
   /**
+   * Any vtkDataSet with point scalars (or cell scalars, CellScalarsToPoints):
+   * cells that are not tetrahedra are split by vtkPTTetrahedralize, image
+   * and structured data included; nullptr disconnects. (The base class
+   * takes only unstructured grids and kept its old input otherwise; this
+   * one signature also makes Python's SetInputData(None) unambiguous.) The
+   * pipeline's input port takes any vtkDataSet too (SetInputConnection).
+   */
+  void SetInputData(vtkDataSet* input) override;
+
+  /**
    * True when the last Render stopped early. After each batch of cells
    * (262,144 tetrahedra) the mapper reports progress (ProgressEvent, the
    * fraction of the cells drawn, 1 after the last batch; the pipeline's own
@@ -345,6 +357,7 @@ protected:
   bool DrawCells(vtkOpenGLRenderWindow* renWin, pt::CellPass& pass, pt::FrameState& frame);
   bool ContinueFrame(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction);
   void SetCellCounts(const pt::CellCounts& counts);
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   /**
    * An error in the input or the volume property, through vtkErrorMacro
    * once per cause: the same message again only once the input, the

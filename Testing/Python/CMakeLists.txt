@@ -42,6 +42,13 @@ add_test(NAME PythonPTNonFinite
 set_tests_properties(PythonPTNonFinite PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
 
+# Any vtkDataSet as input (image data through SetInputData and the
+# pipeline), SetInputData(None), and polygonal data refused clearly.
+add_test(NAME PythonPTInputTypes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTInputTypes.py")
+set_tests_properties(PythonPTInputTypes PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
 # One mapper in two render windows: no GL errors, the same images.
 add_test(NAME PythonPTSharedMapper
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTSharedMapper.py")
