@@ -68,6 +68,9 @@ bool RenderTarget::Begin(vtkOpenGLRenderWindow* renWin, const int size[2], const
         owner, "Could not create a floating-point framebuffer of " << width << " x " << height);
       return false;
     }
+    // Detached first: the framebuffer object takes a texture object it
+    // already holds as attached, though its storage is new.
+    this->Framebuffer->RemoveDepthAttachment();
     this->SceneDepth->ReleaseGraphicsResources(renWin);
     this->SceneDepth->SetContext(renWin);
     this->SceneDepth->AllocateDepth(width, height, depthFormat);
