@@ -52,6 +52,7 @@ set(shader_files
   glsl/ptTrianglesVS.glsl
   glsl/ptTrianglesFS.glsl
   glsl/ptCompositeFS.glsl
+  glsl/ptDepthReduceFS.glsl
   glsl/ptExactVS.glsl
   glsl/ptExactFS.glsl
   glsl/ptABufferDec.glsl

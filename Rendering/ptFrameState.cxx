@@ -6,6 +6,9 @@
 #include "vtkMatrix4x4.h"
 #include "vtkRenderer.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace pt
 {
 
@@ -14,7 +17,10 @@ namespace pt
 FrameState::FrameState(vtkRenderer* ren)
   : Camera(ren->GetActiveCamera())
 {
-  ren->GetTiledSizeAndOrigin(&this->Size[0], &this->Size[1], &this->Origin[0], &this->Origin[1]);
+  ren->GetTiledSizeAndOrigin(
+    &this->ViewportSize[0], &this->ViewportSize[1], &this->Origin[0], &this->Origin[1]);
+  this->Size[0] = this->ViewportSize[0];
+  this->Size[1] = this->ViewportSize[1];
   const double aspect =
     this->Size[1] > 0 ? static_cast<double>(this->Size[0]) / this->Size[1] : 1.0;
   double worldToClip[16];
@@ -24,6 +30,25 @@ FrameState::FrameState(vtkRenderer* ren)
   double eye[4];
   ViewpointInDataCoordinates(this->Camera, nullptr, eye); // world coordinates: no model transform
   this->View.SetEye(eye);
+}
+
+void FrameState::ReduceImage(double distance)
+{
+  this->ImageSampleDistance = 1.0;
+  for (int i = 0; i < 2; ++i)
+  {
+    this->Size[i] = this->ViewportSize[i];
+  }
+  if (!(distance > 1.0))
+  {
+    return;
+  }
+  for (int i = 0; i < 2; ++i)
+  {
+    const int reduced = static_cast<int>(std::ceil(this->ViewportSize[i] / distance));
+    this->Size[i] = std::max(1, std::min(this->ViewportSize[i], reduced));
+  }
+  this->ImageSampleDistance = distance;
 }
 
 } // namespace pt

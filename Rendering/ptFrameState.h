@@ -2,8 +2,9 @@
  * @file ptFrameState.h
  * @brief What one vtkPTVolumeMapper::Render knows about its frame, computed once.
  *
- * The camera's view transform (section 2.3), the renderer's tiled viewport,
- * the visibility order and whether it is drawn through the A-buffer, and
+ * The camera's view transform (section 2.3), the renderer's tiled viewport
+ * and the pixel grid the volume is drawn on (the viewport's own, or a
+ * coarser one during interaction: ReduceImage), the visibility order and whether it is drawn through the A-buffer, and
  * the counts of the cells the passes skip or draw. The mapper makes one at
  * the start of a frame and hands it to each stage (see ptCellPass.h), which
  * reads the view and adds to the counts instead of asking the renderer
@@ -41,8 +42,23 @@ struct FrameState
   /// World -> clip with the eye as a point (perspective) or the direction
   /// towards the viewer (parallel): what classification tests faces against.
   ViewTransform View;
-  int Size[2] = { 0, 0 };   // the renderer's tiled size, in pixels
-  int Origin[2] = { 0, 0 }; // its lower left corner in the window
+  /// The pixel grid the cells are drawn on, the float buffer's size: the
+  /// viewport's (ViewportSize) unless ReduceImage made it coarser.
+  int Size[2] = { 0, 0 };
+  int ViewportSize[2] = { 0, 0 }; // the renderer's tiled size, in pixels
+  int Origin[2] = { 0, 0 };       // its lower left corner in the window
+  /// Viewport pixels per drawn pixel along each axis (1: the full image).
+  double ImageSampleDistance = 1.0;
+
+  /**
+   * Draws the frame on a grid `distance` times coarser than the viewport:
+   * Size = ceil(ViewportSize / distance), at least 1, and no larger than
+   * the viewport. The projection is unchanged (View, made for the
+   * viewport's aspect): the same picture, fewer pixels, which the
+   * composite scales up to the viewport. A distance of 1 or less keeps
+   * the viewport's own grid.
+   */
+  void ReduceImage(double distance);
 
   /// The visibility order: back to front, NumberOfCells slots.
   const vtkIdType* Order = nullptr;

@@ -14,6 +14,7 @@
 
 // Shaders, embedded at build time from glsl/.
 #include "ptCompositeFS.h"
+#include "ptDepthReduceFS.h"
 #include "ptFullScreenVS.h"
 
 namespace pt
@@ -23,8 +24,8 @@ RenderTarget::RenderTarget() = default;
 RenderTarget::~RenderTarget() = default;
 
 //------------------------------------------------------------------------------
-bool RenderTarget::Begin(vtkOpenGLRenderWindow* renWin, const int size[2], const int origin[2],
-  bool depthAsTexture, vtkObject* owner)
+bool RenderTarget::Begin(vtkOpenGLRenderWindow* renWin, const int size[2],
+  const int viewportSize[2], const int origin[2], bool depthAsTexture, vtkObject* owner)
 {
   vtkOpenGLState* ostate = renWin->GetState();
   const int width = size[0], height = size[1];
@@ -56,6 +57,14 @@ bool RenderTarget::Begin(vtkOpenGLRenderWindow* renWin, const int size[2], const
   GLint sceneFramebuffer = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &sceneFramebuffer);
   ostate->PushFramebufferBindings();
+  this->Reduced = size[0] != viewportSize[0] || size[1] != viewportSize[1];
+  if (this->Reduced &&
+    !this->CopyViewportDepth(renWin, viewportSize, origin, depthFormat,
+      static_cast<unsigned int>(sceneFramebuffer), owner))
+  {
+    ostate->PopFramebufferBindings();
+    return false;
+  }
   this->Framebuffer->SetContext(renWin);
   this->Framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
   if (this->Size[0] != width || this->Size[1] != height || this->DepthFormat != depthFormat)
@@ -88,9 +97,17 @@ bool RenderTarget::Begin(vtkOpenGLRenderWindow* renWin, const int size[2], const
     this->Framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
     this->DepthAttached = true;
   }
-  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(sceneFramebuffer));
-  ostate->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + width, origin[1] + height, 0, 0,
-    width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  if (!this->Reduced)
+  {
+    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(sceneFramebuffer));
+    ostate->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + width, origin[1] + height, 0, 0,
+      width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  }
+  else if (!this->ReduceDepth(renWin, owner))
+  {
+    ostate->PopFramebufferBindings();
+    return false;
+  }
   if (depthAsTexture)
   {
     // The exact method reads the depth in its fragment shader: it must not
@@ -99,6 +116,81 @@ bool RenderTarget::Begin(vtkOpenGLRenderWindow* renWin, const int size[2], const
     this->Framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
     this->DepthAttached = false;
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// A reduced frame, step 1: the viewport's depth copied at its own size (a
+// blit may resolve a multisampled depth buffer but not scale it).
+bool RenderTarget::CopyViewportDepth(vtkOpenGLRenderWindow* renWin, const int viewportSize[2],
+  const int origin[2], int depthFormat, unsigned int sceneFramebuffer, vtkObject* owner)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  const int width = viewportSize[0], height = viewportSize[1];
+  this->ViewportDepthFramebuffer->SetContext(renWin);
+  this->ViewportDepthFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  if (this->ViewportDepthSize[0] != width || this->ViewportDepthSize[1] != height ||
+    this->ViewportDepthFormat != depthFormat)
+  {
+    this->ViewportDepthFramebuffer->RemoveDepthAttachment(); // as for SceneDepth in Begin
+    this->ViewportDepth->ReleaseGraphicsResources(renWin);
+    this->ViewportDepth->SetContext(renWin);
+    if (!this->ViewportDepth->AllocateDepth(width, height, depthFormat))
+    {
+      vtkErrorWithObjectMacro(
+        owner, "Could not create a depth texture of " << width << " x " << height);
+      return false;
+    }
+    this->ViewportDepthFramebuffer->AddDepthAttachment(this->ViewportDepth);
+    this->ViewportDepthSize[0] = width;
+    this->ViewportDepthSize[1] = height;
+    this->ViewportDepthFormat = depthFormat;
+  }
+  this->ViewportDepthFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+  this->ViewportDepthFramebuffer->DeactivateDrawBuffers(); // depth only
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, sceneFramebuffer);
+  ostate->vtkglBlitFramebuffer(origin[0], origin[1], origin[0] + width, origin[1] + height, 0, 0,
+    width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  return true;
+}
+
+// A reduced frame, step 2, into our (bound) framebuffer's depth: each coarse
+// pixel the nearest depth of the viewport pixels whose centres it covers
+// (ptDepthReduceFS), written whatever was there, colour untouched.
+bool RenderTarget::ReduceDepth(vtkOpenGLRenderWindow* renWin, vtkObject* owner)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedCull(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+  vtkOpenGLState::ScopedglColorMask savedColorMask(ostate);
+  ostate->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_ALWAYS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  vtkShaderProgram* reduce =
+    renWin->GetShaderCache()->ReadyShaderProgram(ptFullScreenVS, ptDepthReduceFS, "");
+  if (!reduce)
+  {
+    vtkErrorWithObjectMacro(owner, "Could not compile the depth reduction shader.");
+    return false;
+  }
+  this->ViewportDepth->Activate();
+  reduce->SetUniformi("viewportDepth", this->ViewportDepth->GetTextureUnit());
+  reduce->SetUniform2i("viewportSize", this->ViewportDepthSize);
+  reduce->SetUniform2i("reducedSize", this->Size);
+  this->FullScreenVAO->Bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  this->FullScreenVAO->Release();
+  this->ViewportDepth->Deactivate();
   return true;
 }
 
@@ -152,7 +244,8 @@ void RenderTarget::End(vtkOpenGLRenderWindow* renWin)
 
 //------------------------------------------------------------------------------
 // Composite over the render window (its viewport was restored by DrawScope).
-bool RenderTarget::Composite(vtkOpenGLRenderWindow* renWin, const int origin[2], vtkObject* owner)
+bool RenderTarget::Composite(
+  vtkOpenGLRenderWindow* renWin, const int viewportSize[2], const int origin[2], vtkObject* owner)
 {
   vtkOpenGLState* ostate = renWin->GetState();
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
@@ -174,9 +267,25 @@ bool RenderTarget::Composite(vtkOpenGLRenderWindow* renWin, const int origin[2],
   color->Activate();
   composite->SetUniformi("volumeColor", color->GetTextureUnit());
   composite->SetUniform2i("viewportOrigin", origin);
+  composite->SetUniformi("reduced", this->Reduced ? 1 : 0);
+  if (this->Reduced)
+  {
+    // The depth each coarse pixel's volume stopped at, and the window's.
+    this->SceneDepth->Activate();
+    this->ViewportDepth->Activate();
+    composite->SetUniformi("volumeDepth", this->SceneDepth->GetTextureUnit());
+    composite->SetUniformi("viewportDepth", this->ViewportDepth->GetTextureUnit());
+    composite->SetUniform2i("volumeSize", this->Size);
+    composite->SetUniform2i("viewportSize", viewportSize);
+  }
   this->FullScreenVAO->Bind();
   glDrawArrays(GL_TRIANGLES, 0, 3);
   this->FullScreenVAO->Release();
+  if (this->Reduced)
+  {
+    this->ViewportDepth->Deactivate();
+    this->SceneDepth->Deactivate();
+  }
   color->Deactivate();
   return true;
 }
@@ -191,6 +300,11 @@ void RenderTarget::ReleaseGraphicsResources(vtkWindow* window)
   this->Framebuffer->ReleaseGraphicsResources(window);
   this->SceneDepth->ReleaseGraphicsResources(window);
   this->FullScreenVAO->ReleaseGraphicsResources();
+  this->ViewportDepthFramebuffer->ReleaseGraphicsResources(window);
+  this->ViewportDepth->ReleaseGraphicsResources(window);
+  this->ViewportDepthSize[0] = this->ViewportDepthSize[1] = 0;
+  this->ViewportDepthFormat = -1;
+  this->Reduced = false;
   this->Size[0] = this->Size[1] = 0;
   this->DepthFormat = -1;
   this->DepthAttached = false;

@@ -21,6 +21,7 @@
 #include "vtkPTMPVOSort.h"
 #include "vtkPTTetrahedralize.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
@@ -56,6 +57,39 @@ struct vtkPTVolumeMapper::Internals
   bool WarnedNoABuffer = false;
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   vtkWindow* Context = nullptr;
+
+  // --- AutoAdjustSampleDistances: the last frame's time per renderer and
+  // volume (a mapper may draw several), as VTK's ray-cast mapper keeps them.
+  struct FrameTime
+  {
+    vtkRenderer* Renderer;
+    vtkVolume* Volume;
+    double Seconds;
+  };
+  std::vector<FrameTime> FrameTimes;
+  double GetFrameTime(vtkRenderer* ren, vtkVolume* vol) const
+  {
+    for (const FrameTime& t : this->FrameTimes)
+    {
+      if (t.Renderer == ren && t.Volume == vol)
+      {
+        return t.Seconds;
+      }
+    }
+    return 0.0;
+  }
+  void SetFrameTime(vtkRenderer* ren, vtkVolume* vol, double seconds)
+  {
+    for (FrameTime& t : this->FrameTimes)
+    {
+      if (t.Renderer == ren && t.Volume == vol)
+      {
+        t.Seconds = seconds;
+        return;
+      }
+    }
+    this->FrameTimes.push_back({ ren, vol, seconds });
+  }
 };
 
 vtkStandardNewMacro(vtkPTVolumeMapper);
@@ -158,11 +192,22 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  // The frame's time, against the time allocated to it, picks the next
+  // frame's image sample distance; the input's update is not part of it
+  // (as in VTK's ray-cast mapper).
+  vtkNew<vtkTimerLog> frameTimer;
+  frameTimer->StartTimer();
   impl.Mesh.UpdateWorldPoints(vol->GetMatrix());
 
-  // The frame: the camera's view and the viewport, once (section 2.3).
+  // The frame: the camera's view and the viewport, once (section 2.3), and
+  // the pixel grid it is drawn on (AutoAdjustSampleDistances).
   pt::FrameState frame(ren);
   frame.NumberOfCells = this->NumberOfTetrahedra;
+  const float previousDistance = this->ImageSampleDistance;
+  frame.ReduceImage(this->ChooseImageSampleDistance(ren, vol));
+  this->LastImageSampleDistance = static_cast<float>(frame.ImageSampleDistance);
+  this->LastImageSize[0] = frame.Size[0];
+  this->LastImageSize[1] = frame.Size[1];
   impl.Classic.SetIntegrationForm(
     this->IntegrationForm == LINEAR ? pt::IntegrationForm::Linear : pt::IntegrationForm::Exponential);
   impl.Exact.SetLinearTau(this->OpacityModel == OPACITY_MODEL_LINEAR_TAU);
@@ -190,7 +235,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // time counts to the decompose stage, frame.BatchTime) and drawn into the
   // float buffer, then composited over the window (section 2.6) [draw].
   stage->StartTimer();
-  this->DrawVolume(ren, pass, frame);
+  const bool drawn = this->DrawVolume(ren, pass, frame);
   stage->StopTimer();
   this->LastDecomposeTime += frame.BatchTime;
   this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime;
@@ -198,8 +243,48 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->SetCellCounts(frame.Counts);
 
   total->StopTimer();
+  frameTimer->StopTimer();
   this->LastRenderTime = total->GetElapsedTime();
   this->TimeToDraw = this->LastRenderTime;
+  if (drawn && !this->LastRenderAborted)
+  {
+    impl.SetFrameTime(ren, vol, frameTimer->GetElapsedTime());
+  }
+  else
+  {
+    this->ImageSampleDistance = previousDistance; // as VTK: an unfinished frame says nothing
+  }
+}
+
+//------------------------------------------------------------------------------
+// AutoAdjustSampleDistances (see the header): the still frames' distance,
+// or VTK's k <- k sqrt(t / a) for interactive ones. ImageSampleDistance is
+// the state, assigned without Modified() so that no cache is invalidated.
+float vtkPTVolumeMapper::ChooseImageSampleDistance(vtkRenderer* ren, vtkVolume* vol)
+{
+  // Below 1 frame a second a window asks for a still frame: VTK's
+  // interactor (StillUpdateRate 0.0001), ParaView (0.002), and the
+  // window's own default (0.0001).
+  const double stillBelowRate = 1.0;
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  this->LastRenderInteractive = window && window->GetDesiredUpdateRate() >= stillBelowRate;
+  if (!this->AutoAdjustSampleDistances)
+  {
+    return this->ImageSampleDistance;
+  }
+  const float lo = this->MinimumImageSampleDistance;
+  const float hi = std::max(lo, this->MaximumImageSampleDistance);
+  if (!this->LastRenderInteractive)
+  {
+    this->ImageSampleDistance = lo;
+    return lo;
+  }
+  const double allocated = vol->GetAllocatedRenderTime();
+  const double last = this->Impl->GetFrameTime(ren, vol); // 0 before the first frame
+  double distance = allocated > 0.0 ? this->ImageSampleDistance * std::sqrt(last / allocated) : hi;
+  distance = std::min<double>(hi, std::max<double>(lo, distance));
+  this->ImageSampleDistance = static_cast<float>(distance);
+  return this->ImageSampleDistance;
 }
 
 //------------------------------------------------------------------------------
@@ -436,7 +521,8 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
     return true;
   }
   // The exact method reads the scene's depth as a texture.
-  if (!impl.Target.Begin(renWin, frame.Size, frame.Origin, this->Method == EXACT, this))
+  if (!impl.Target.Begin(
+        renWin, frame.Size, frame.ViewportSize, frame.Origin, this->Method == EXACT, this))
   {
     return false;
   }
@@ -457,7 +543,7 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
   {
     return ok; // an aborted frame shows none of the volume, not part of it
   }
-  if (!impl.Target.Composite(renWin, frame.Origin, this))
+  if (!impl.Target.Composite(renWin, frame.ViewportSize, frame.Origin, this))
   {
     return false;
   }
@@ -614,6 +700,13 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->ABufferMemoryBudget << " MiB, last frame " << this->LastABufferFragments
      << " fragments" << (this->LastFrameFellBack ? ", fell back to cell order" : "") << "\n";
   os << indent << "VisibilitySort: " << this->VisibilitySort << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "Last frame: " << (this->LastRenderInteractive ? "interactive" : "still")
+     << ", image sample distance " << this->LastImageSampleDistance << ", image "
+     << this->LastImageSize[0] << " x " << this->LastImageSize[1] << "\n";
   os << indent << "Last stage times (s): sort " << this->LastSortTime << ", decompose "
      << this->LastDecomposeTime << ", draw " << this->LastDrawTime << ", total "
      << this->LastRenderTime << "\n";

@@ -205,6 +205,54 @@ public:
   bool GetLastFrameFellBack() const { return this->LastFrameFellBack; }
 
   /**
+   * Frame rates while the camera moves, as vtkUnstructuredGridVolumeRayCastMapper
+   * does it (same names and defaults). VTK tells a prop how long it may take
+   * (vtkProp::GetAllocatedRenderTime: the render window's DesiredUpdateRate
+   * shared among its renderers and props; interactors raise the rate while
+   * the user drags, vtkRenderWindowInteractor's DesiredUpdateRate 15 against
+   * its StillUpdateRate 0.0001, ParaView's interactive renders 5 against its
+   * still renders' 0.002). The volume is then drawn on a pixel grid
+   * ImageSampleDistance times coarser than the viewport, (W/k) x (H/k)
+   * pixels with the projection unchanged, and the composite scales it up
+   * with bilinear weights (the opaque scene's depth is taken at the coarse
+   * resolution too, see ptRenderTarget.h). Both methods, every ordering.
+   *
+   * AutoAdjustSampleDistances on (default): for an interactive frame the
+   * distance follows the last frame's time t of this renderer and volume
+   * against the time allocated a, k <- k sqrt(t / a) (VTK's rule: frames
+   * slower than allowed raise it, faster ones lower it), clamped to
+   * [MinimumImageSampleDistance, MaximumImageSampleDistance]. A still frame,
+   * one whose render window asks for less than 1 frame a second (VTK's and
+   * ParaView's still renders, and every window that never set a rate: its
+   * default is 0.0001), is drawn at MinimumImageSampleDistance, 1 by
+   * default: the full image, the same float image as with auto-adjustment
+   * off. On by default for that reason: a still render is unchanged, and
+   * only renders that ask for a frame rate get reduced images. The first
+   * interactive frame after a still one starts from the still frame's time
+   * (k = sqrt(t_still / a) in one step).
+   * Off: every frame is drawn at ImageSampleDistance (1 by default).
+   * While auto-adjusting, ImageSampleDistance holds the current distance
+   * (set without Modified, as in VTK: a frame never invalidates the
+   * mapper's caches). Distances are clamped to [1, 100]; 1 or less is the
+   * viewport's own grid.
+   */
+  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkSetClampMacro(ImageSampleDistance, float, 1.0f, 100.0f);
+  vtkGetMacro(ImageSampleDistance, float);
+  vtkSetClampMacro(MinimumImageSampleDistance, float, 1.0f, 100.0f);
+  vtkGetMacro(MinimumImageSampleDistance, float);
+  vtkSetClampMacro(MaximumImageSampleDistance, float, 1.0f, 100.0f);
+  vtkGetMacro(MaximumImageSampleDistance, float);
+  /// The distance the last frame was drawn at (1: the full image).
+  vtkGetMacro(LastImageSampleDistance, float);
+  /// The float buffer's size in the last frame: the viewport's, or the reduced grid.
+  vtkGetVector2Macro(LastImageSize, int);
+  /// True when the last frame was an interactive one (see AutoAdjustSampleDistances).
+  vtkGetMacro(LastRenderInteractive, bool);
+
+  /**
    * When on, the draw stage ends with glFinish so that GetLastDrawTime
    * measures the rasterization too (off by default: it stalls the pipeline).
    */
@@ -232,7 +280,9 @@ public:
    * RGB + (1 - A) * B, and A is the volume's opacity along the pixel's ray
    * (1 - T, T its transmittance). Opaque geometry already drawn is not in
    * it: the volume ends at its depth, and its colour is the B to composite
-   * over. Dimensions: the renderer's tiled size, rows bottom first as in
+   * over. Dimensions: the renderer's tiled size (the reduced grid,
+   * GetLastImageSize, for a frame drawn at an image sample distance above
+   * 1, before it is scaled up), rows bottom first as in
    * every vtkImageData; point scalars "VolumeRGBA", 4 float components.
    * Empty (no points) when capturing is off or the last Render drew
    * nothing (no cells, an error). The object is the mapper's, reused by the
@@ -306,6 +356,13 @@ protected:
   vtkIdType LastABufferFragments = 0;
   bool LastFrameFellBack = false;
   vtkVisibilitySort* VisibilitySort = nullptr;
+  vtkTypeBool AutoAdjustSampleDistances = 1;
+  float ImageSampleDistance = 1.0f;
+  float MinimumImageSampleDistance = 1.0f;
+  float MaximumImageSampleDistance = 10.0f;
+  float LastImageSampleDistance = 1.0f;
+  int LastImageSize[2] = { 0, 0 };
+  bool LastRenderInteractive = false;
 
   double LastSortTime = 0;
   double LastDecomposeTime = 0;
@@ -321,6 +378,8 @@ protected:
 
   // The stages of Render, in order; the passes they use are internal
   // (ptRenderTarget, ptClassicPass, ptExactPass, ptABuffer).
+  /// The image sample distance of this frame (AutoAdjustSampleDistances).
+  float ChooseImageSampleDistance(vtkRenderer* ren, vtkVolume* vol);
   bool UpdateMesh(vtkVolume* vol);
   bool UpdateColors(vtkVolume* vol);
   bool SortCells(vtkRenderer* ren, vtkVolume* vol, pt::FrameState& frame);

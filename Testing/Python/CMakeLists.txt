@@ -46,3 +46,13 @@ add_test(NAME PythonPTBeyondTextureLimit
     --beyond-texture-limit)
 set_tests_properties(PythonPTLargeCellIds PythonPTBeyondTextureLimit PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;large" TIMEOUT 600)
+
+# Interactive frames (TestPTInteractive.py): a tiny allocated render time
+# raises the image sample distance (a reduced image, the still one on a
+# coarser grid, 1/16 of the pixels), the next still frame is the normal
+# image exactly, and opaque geometry still hides the volume at the reduced
+# resolution; both methods, an offset viewport, a multisampled window.
+add_test(NAME PythonPTInteractive
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTInteractive.py")
+set_tests_properties(PythonPTInteractive PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
