@@ -12,7 +12,7 @@ const char* const Usage =
   "[--camera camera.json] [--size W H] [--method NAME] [--sort ORDERING] "
   "[--integration exponential|linear] "
   "[--opacity-model vtk|linear-tau] [--output out.png] [--raw out.npy] [--frames N] "
-  "[--background-grid] [--save-tf FILE] [--save-camera FILE] [--help]";
+  "[--interactive [RATE]] [--background-grid] [--save-tf FILE] [--save-camera FILE] [--help]";
 
 // Internal linkage (const): only HelpText() shows it.
 const char* const Help = R"(
@@ -108,6 +108,23 @@ Output
                       has total = the wall time of vtkPTReferenceRenderer::Render
                       and 0 for the mapper's stages. With --frames the progress
                       report goes to stderr so that stdout holds only that line.
+                      The line also gives "image_sample_distance" (the median of
+                      the frames: 1, the full image, for still frames).
+  --interactive [RATE]
+                      with --frames, for the mapper: the orbit is rendered twice,
+                      first as a drag, the render window asking for RATE frames
+                      per second (default 10; vtkRenderWindowInteractor asks for
+                      15, ParaView for 5; at least 1), then as still frames (the
+                      window asking for 0.0001, as when the camera stops). The
+                      mapper's AutoAdjustSampleDistances then draws the
+                      interactive frames on a grid ImageSampleDistance times
+                      coarser (vtkPTVolumeMapper.h). The JSON line's median_s
+                      and image_sample_distance are the still frames', and
+                      "interactive" adds the drag's:
+                      {"desired_update_rate":RATE,"allocated_s":median,
+                       "frames":N,"median_s":{...as above},
+                       "image_sample_distance":{"median":..,"min":..,"max":..,
+                       "last":..},"image_size":[w,h] (last frame)}
 
 Without --frames, stdout reports what was read and how long each stage took
 (read input, tetrahedralize, first frame with the mapper's sort,

@@ -15,6 +15,7 @@
 #include "vtkPTMPVOSort.h"
 #include "vtkPTVolumeMapper.h"
 #include "vtkRenderWindow.h"
+#include "vtkVolume.h"
 #include "vtkWindowToImageFilter.h"
 
 // clang-format off
@@ -22,6 +23,7 @@
 #include VTK_NLOHMANN_JSON(json.hpp)
 // clang-format on
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -52,8 +54,14 @@ private:
   ptrender::View& View;
   ptrender::Diagnostics& Diagnostics;
   vtkPTVolumeMapper* Mapper;
-  // per frame, for the --frames line
-  std::vector<double> Sort, Decompose, Draw, Total, Triangles;
+  // per frame, for the --frames line: the still frames, and --interactive's
+  struct Series
+  {
+    std::vector<double> Sort, Decompose, Draw, Total, Triangles, Distance, Allocated;
+    int ImageSize[2] = { 0, 0 }; // the last frame's float buffer
+  };
+  Series Still, Interactive;
+  static nlohmann::ordered_json MedianTimes(const Series& series);
 };
 
 MapperMethod::MapperMethod(
@@ -139,12 +147,25 @@ bool MapperMethod::RenderFrame()
   const auto start = Clock::now();
   this->View.Window->Render();
   this->View.Window->WaitForCompletion();
-  this->Total.push_back(Seconds(start));
-  this->Sort.push_back(this->Mapper->GetLastSortTime());
-  this->Decompose.push_back(this->Mapper->GetLastDecomposeTime());
-  this->Draw.push_back(this->Mapper->GetLastDrawTime());
-  this->Triangles.push_back(static_cast<double>(this->Mapper->GetNumberOfTrianglesDrawn()));
+  const double total = Seconds(start);
+  vtkPTVolumeMapper* mapper = this->Mapper;
+  // The mapper's own verdict: interactive when the window asked for a rate.
+  Series& series = mapper->GetLastRenderInteractive() ? this->Interactive : this->Still;
+  series.Total.push_back(total);
+  series.Sort.push_back(mapper->GetLastSortTime());
+  series.Decompose.push_back(mapper->GetLastDecomposeTime());
+  series.Draw.push_back(mapper->GetLastDrawTime());
+  series.Triangles.push_back(static_cast<double>(mapper->GetNumberOfTrianglesDrawn()));
+  series.Distance.push_back(mapper->GetLastImageSampleDistance());
+  series.Allocated.push_back(this->View.Volume->GetAllocatedRenderTime());
+  mapper->GetLastImageSize(series.ImageSize);
   return true;
+}
+
+nlohmann::ordered_json MapperMethod::MedianTimes(const Series& series)
+{
+  return { { "sort", Median(series.Sort) }, { "classify_decompose", Median(series.Decompose) },
+    { "draw", Median(series.Draw) }, { "total", Median(series.Total) } };
 }
 
 std::string MapperMethod::FramesLine(int frames) const
@@ -153,10 +174,22 @@ std::string MapperMethod::FramesLine(int frames) const
   nlohmann::ordered_json line;
   line["frames"] = frames;
   line["tetrahedra"] = mapper->GetNumberOfTetrahedra();
-  line["triangles"] = static_cast<long long>(std::llround(Median(this->Triangles)));
-  line["median_s"] = { { "sort", Median(this->Sort) },
-    { "classify_decompose", Median(this->Decompose) }, { "draw", Median(this->Draw) },
-    { "total", Median(this->Total) } };
+  line["triangles"] = static_cast<long long>(std::llround(Median(this->Still.Triangles)));
+  line["median_s"] = MedianTimes(this->Still);
+  line["image_sample_distance"] = Median(this->Still.Distance);
+  if (this->Options.Interactive > 0.0)
+  {
+    const Series& drag = this->Interactive;
+    const auto range = std::minmax_element(drag.Distance.begin(), drag.Distance.end());
+    const bool any = !drag.Distance.empty();
+    line["interactive"] = { { "desired_update_rate", this->Options.Interactive },
+      { "allocated_s", Median(drag.Allocated) },
+      { "frames", static_cast<long long>(drag.Total.size()) }, { "median_s", MedianTimes(drag) },
+      { "image_sample_distance",
+        { { "median", Median(drag.Distance) }, { "min", any ? *range.first : 0.0 },
+          { "max", any ? *range.second : 0.0 }, { "last", any ? drag.Distance.back() : 0.0 } } },
+      { "image_size", { drag.ImageSize[0], drag.ImageSize[1] } } };
+  }
   line["method"] = vtkPTVolumeMapper::GetMethodName(mapper->GetMethod());
   line["ordering"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetOrdering());
   line["ordering_used"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetLastOrderingUsed());

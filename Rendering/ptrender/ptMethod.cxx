@@ -11,6 +11,7 @@
 
 #include "vtkCamera.h"
 #include "vtkImageData.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 #include <iostream>
@@ -53,21 +54,34 @@ void WriteFirstFrame(
 
 void RenderFrames(const Options& opt, Method& method, View& view, Diagnostics& diagnostics)
 {
-  for (int f = 0; f < opt.Frames; ++f)
+  auto orbit = [&](const std::string& frameName) {
+    for (int f = 0; f < opt.Frames; ++f)
+    {
+      view.Camera->Azimuth(360.0 / opt.Frames);
+      if (view.ResetClipping)
+      {
+        view.Renderer->ResetCameraClippingRange();
+      }
+      const bool rendered = method.RenderFrame();
+      const std::string failed =
+        "rendering failed (" + frameName + " " + std::to_string(f + 1) + ")";
+      diagnostics.Check(1, failed + ": ");
+      if (!rendered)
+      {
+        throw Error(1, failed);
+      }
+    }
+  };
+  if (opt.Interactive > 0.0)
   {
-    view.Camera->Azimuth(360.0 / opt.Frames);
-    if (view.ResetClipping)
-    {
-      view.Renderer->ResetCameraClippingRange();
-    }
-    const bool rendered = method.RenderFrame();
-    const std::string failed = "rendering failed (frame " + std::to_string(f + 1) + ")";
-    diagnostics.Check(1, failed + ": ");
-    if (!rendered)
-    {
-      throw Error(1, failed);
-    }
+    // A drag: the window asks for the rate, as an interactor does while
+    // the user moves the camera; then the camera stops (its still rate)
+    // and the same orbit is rendered again as still frames.
+    view.Window->SetDesiredUpdateRate(opt.Interactive);
+    orbit("interactive frame");
+    view.Window->SetDesiredUpdateRate(StillUpdateRate);
   }
+  orbit("frame");
   std::cout << method.FramesLine(opt.Frames) << std::endl;
 }
 

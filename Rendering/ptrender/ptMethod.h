@@ -58,10 +58,16 @@ void RenderFirstFrame(Method& method, Diagnostics& diagnostics, std::ostream& re
 void WriteFirstFrame(
   const Options& options, Method& method, Diagnostics& diagnostics, std::ostream& report);
 
+/// vtkRenderWindowInteractor's StillUpdateRate: the rate a still frame asks for.
+constexpr double StillUpdateRate = 0.0001;
+
 /**
  * --frames N: N more frames, the camera turned by 360/N degrees in azimuth
  * before each (its clipping range reset when the View says so), then the
  * JSON line on stdout. Throws Error(1, "rendering failed (frame k)...").
+ * With --interactive the orbit is first rendered with the window asking
+ * for that frame rate (interactive frames, "interactive frame k" in the
+ * error), then at StillUpdateRate.
  */
 void RenderFrames(const Options& options, Method& method, View& view, Diagnostics& diagnostics);
 

@@ -181,6 +181,27 @@ Parser::Parser(Options& opt)
       ValueError("--frames needs a positive integer, got '" + v + "'");
     }
   });
+  // --interactive [RATE]: the value is optional (CLI11 gives "" without one).
+  Rule interactive;
+  interactive.Count = 1;
+  interactive.Use = [&opt](const Values& v) {
+    if (v[0].empty())
+    {
+      opt.Interactive = DefaultInteractiveRate;
+      return;
+    }
+    char* end = nullptr;
+    errno = 0;
+    const double rate = std::strtod(v[0].c_str(), &end);
+    if (errno != 0 || *end != '\0' || !(rate >= 1.0 && rate <= 1.0e6))
+    {
+      ValueError("--interactive needs a frame rate in [1, 1e6] frames per second (below 1 a "
+                 "VTK render is a still one), got '" + v[0] + "'");
+    }
+    opt.Interactive = rate;
+  };
+  interactive.Lack = [](const Values&) {}; // never: the value is optional
+  this->Add(this->App.add_option("--interactive")->expected(0, 1), interactive);
   this->Flag("--background-grid", [&] { opt.BackgroundGrid = true; });
   this->Value("--save-tf", "a file name", [&](const std::string& v) { opt.SaveTF = v; });
   this->Value("--save-camera", "a file name", [&](const std::string& v) { opt.SaveCamera = v; });
@@ -333,7 +354,20 @@ const CLI::Option* Parser::LackingValue(const CLI::ParseError& error) const
 
 bool ParseOptions(int argc, char* argv[], Options& options)
 {
-  return Parser(options).Parse(argc, argv);
+  if (!Parser(options).Parse(argc, argv))
+  {
+    return false;
+  }
+  // What only makes sense with something else.
+  if (options.Interactive > 0.0 && options.Frames == 0)
+  {
+    ValueError("--interactive needs --frames N: it reports the frame times of an orbit");
+  }
+  if (options.Interactive > 0.0 && options.Reference)
+  {
+    ValueError("--interactive applies to the mapper's methods, not to --method reference");
+  }
+  return true;
 }
 
 namespace

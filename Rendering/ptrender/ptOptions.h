@@ -19,6 +19,9 @@
 namespace ptrender
 {
 
+/// --interactive without a value: frames per second (VTK's interactor asks for 15, ParaView for 5).
+constexpr double DefaultInteractiveRate = 10.0;
+
 /// What the command line asked for; the defaults are those of `ptrender --help`.
 struct Options
 {
@@ -36,6 +39,8 @@ struct Options
   std::string Output = "ptrender.png";
   std::string Raw;
   int Frames = 0;
+  /// --interactive: the frame rate the --frames orbit asks for (frames per second); 0: still frames only
+  double Interactive = 0.0;
   bool BackgroundGrid = false;
   std::string SaveTF;
   std::string SaveCamera;

@@ -44,12 +44,14 @@ set(pt_cli_error_cases
   bad_integration
   bad_opacity_model
   bad_frames
+  bad_interactive
   output_directory_missing)
 # Rendering: need the filters and the mapper.
 set(pt_cli_render_cases
   no_3d_cells
   default_scene
   frames
+  interactive_frames
   save_and_reload_scene
   scene_files
   opacity_model_option

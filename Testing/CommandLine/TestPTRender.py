@@ -155,7 +155,8 @@ def case_help(c):
     check(proc.returncode == 0, "--help must exit 0")
     check(proc.stdout.startswith("usage: ptrender"), "--help must print the usage first")
     for option in ("--input", "--scalar", "--tf", "--camera", "--size", "--method", "--output",
-                   "--raw", "--frames", "--background-grid", "--integration", "--opacity-model"):
+                   "--raw", "--frames", "--interactive", "--background-grid", "--integration",
+                   "--opacity-model"):
         check(option in proc.stdout, "--help does not mention " + option)
     check(proc.stderr == "", "--help wrote to stderr")
 
@@ -313,6 +314,14 @@ def case_bad_frames(c):
     c.expect_error(["--frames", "0"], "--frames")
 
 
+def case_bad_interactive(c):
+    c.expect_error(["--frames", 2, "--interactive", "0.5"], "--interactive", "'0.5'")
+    c.expect_error(["--frames", 2, "--interactive", "fast"], "--interactive", "'fast'")
+    c.expect_error(["--interactive", 10], "--interactive needs --frames")
+    c.expect_error(["--frames", 2, "--method", "reference", "--interactive"], "--interactive",
+                   "reference")
+
+
 def case_output_directory_missing(c):
     c.expect_error(["--output", c.path("no-such-dir/out.png")], "no-such-dir", "does not exist")
 
@@ -342,6 +351,42 @@ def case_default_scene(c):
     check(alpha.max() > 0.05 and alpha.min() == 0.0, "raw alpha is not the volume's opacity "
           "(max %g, min %g)" % (alpha.max(), alpha.min()))
     check_not_background(raw, (0, 0, 0), fraction=0.02)
+
+
+def case_interactive_frames(c):
+    """--interactive: the orbit as a drag (the window asking for 1000 frames a second, far more
+    than any frame here takes: the mapper raises its image sample distance to the maximum, 10),
+    then as still frames (distance 1, the full image). Without a value the rate is 10."""
+    proc = c.expect_success(["--frames", 3, "--size", 160, 120, "--interactive", 1000,
+                             "--output", "interactive.png"])
+    lines = [line for line in proc.stdout.splitlines() if line.strip()]
+    check(len(lines) == 1, "stdout must hold exactly the JSON line, got %d lines" % len(lines))
+    doc = json.loads(lines[0])
+    check(doc.get("frames") == 3 and doc.get("image_sample_distance") == 1.0,
+          "the still frames: 3 at distance 1 (got %r, %r)" % (doc.get("frames"),
+                                                            doc.get("image_sample_distance")))
+    drag = doc.get("interactive", {})
+    check(drag.get("desired_update_rate") == 1000 and drag.get("frames") == 3,
+          "interactive: rate 1000, 3 frames (got %r)" % drag)
+    check(0 < drag.get("allocated_s", 0) <= 1e-3, "interactive: allocated_s %r" % drag.get("allocated_s"))
+    distance = drag.get("image_sample_distance", {})
+    check(distance.get("max") == 10.0 and distance.get("last") == 10.0,
+          "interactive: the distance rose to the maximum, 10 (got %r)" % distance)
+    check(drag.get("image_size") == [16, 12], "interactive: the last frame drew 16 x 12 pixels, got %r"
+          % drag.get("image_size"))
+    for key in ("sort", "classify_decompose", "draw", "total"):
+        value = drag.get("median_s", {}).get(key)
+        check(isinstance(value, (int, float)) and value >= 0, "interactive median_s.%s is %r"
+              % (key, value))
+    # The first frame (the PNG) is a still one: the full image.
+    check_not_background(load_png(c.path("interactive.png")).astype(np.float32) / 255.0, (0, 0, 0),
+                         fraction=0.02)
+    proc = c.expect_success(["--frames", 1, "--size", 64, 48, "--interactive"])
+    doc = json.loads(proc.stdout.strip())
+    check(doc.get("interactive", {}).get("desired_update_rate") == 10,
+          "--interactive alone asks for 10 frames a second, got %r" % doc.get("interactive"))
+    proc = c.expect_success(["--frames", 1, "--size", 64, 48])
+    check("interactive" not in json.loads(proc.stdout.strip()), "without --interactive, no drag")
 
 
 def case_frames(c):
