@@ -67,6 +67,7 @@ struct vtkPTVolumeMapper::Internals
     double Seconds;
   };
   std::vector<FrameTime> FrameTimes;
+  double AutoDistance = 1.0; // the auto-adjusted image sample distance
   double GetFrameTime(vtkRenderer* ren, vtkVolume* vol) const
   {
     for (const FrameTime& t : this->FrameTimes)
@@ -203,7 +204,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // the pixel grid it is drawn on (AutoAdjustSampleDistances).
   pt::FrameState frame(ren);
   frame.NumberOfCells = this->NumberOfTetrahedra;
-  const float previousDistance = this->ImageSampleDistance;
+  const double previousDistance = impl.AutoDistance;
   frame.ReduceImage(this->ChooseImageSampleDistance(ren, vol));
   this->LastImageSampleDistance = static_cast<float>(frame.ImageSampleDistance);
   this->LastImageSize[0] = frame.Size[0];
@@ -252,16 +253,17 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   else
   {
-    this->ImageSampleDistance = previousDistance; // as VTK: an unfinished frame says nothing
+    impl.AutoDistance = previousDistance; // as VTK: an unfinished frame says nothing
   }
 }
 
 //------------------------------------------------------------------------------
 // AutoAdjustSampleDistances (see the header): the still frames' distance,
-// or VTK's k <- k sqrt(t / a) for interactive ones. ImageSampleDistance is
-// the state, assigned without Modified() so that no cache is invalidated.
+// or VTK's k <- k sqrt(t / a) for interactive ones, kept in AutoDistance
+// (ImageSampleDistance is the user's, for auto-adjustment off).
 float vtkPTVolumeMapper::ChooseImageSampleDistance(vtkRenderer* ren, vtkVolume* vol)
 {
+  Internals& impl = *this->Impl;
   // Below 1 frame a second a window asks for a still frame: VTK's
   // interactor (StillUpdateRate 0.0001), ParaView (0.002), and the
   // window's own default (0.0001).
@@ -276,15 +278,14 @@ float vtkPTVolumeMapper::ChooseImageSampleDistance(vtkRenderer* ren, vtkVolume* 
   const float hi = std::max(lo, this->MaximumImageSampleDistance);
   if (!this->LastRenderInteractive)
   {
-    this->ImageSampleDistance = lo;
+    impl.AutoDistance = lo;
     return lo;
   }
   const double allocated = vol->GetAllocatedRenderTime();
-  const double last = this->Impl->GetFrameTime(ren, vol); // 0 before the first frame
-  double distance = allocated > 0.0 ? this->ImageSampleDistance * std::sqrt(last / allocated) : hi;
-  distance = std::min<double>(hi, std::max<double>(lo, distance));
-  this->ImageSampleDistance = static_cast<float>(distance);
-  return this->ImageSampleDistance;
+  const double last = impl.GetFrameTime(ren, vol); // 0 before the first frame
+  const double distance = allocated > 0.0 ? impl.AutoDistance * std::sqrt(last / allocated) : hi;
+  impl.AutoDistance = std::min<double>(hi, std::max<double>(lo, distance));
+  return static_cast<float>(impl.AutoDistance);
 }
 
 //------------------------------------------------------------------------------

@@ -229,12 +229,14 @@ public:
    * off. On by default for that reason: a still render is unchanged, and
    * only renders that ask for a frame rate get reduced images. The first
    * interactive frame after a still one starts from the still frame's time
-   * (k = sqrt(t_still / a) in one step).
+   * (k = sqrt(t_still / a) in one step, k = 1 at a still frame).
    * Off: every frame is drawn at ImageSampleDistance (1 by default).
-   * While auto-adjusting, ImageSampleDistance holds the current distance
-   * (set without Modified, as in VTK: a frame never invalidates the
-   * mapper's caches). Distances are clamped to [1, 100]; 1 or less is the
-   * viewport's own grid.
+   * Unlike VTK's ray caster, ImageSampleDistance is only ever the user's
+   * (the distance with auto-adjustment off): the auto-adjusted distance is
+   * the mapper's own state, GetLastImageSampleDistance, so that a frame
+   * never changes a property (ParaView's panel keeps showing what reaches
+   * the mapper) nor the mapper's MTime. Distances are clamped to [1, 100];
+   * 1 is the viewport's own grid.
    */
   vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
   vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
