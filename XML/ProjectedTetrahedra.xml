@@ -152,6 +152,82 @@
           (the VTK class's default).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="AutoAdjustSampleDistances"
+                         label="Auto Adjust Sample Distances"
+                         command="SetAutoAdjustSampleDistances"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Frame rates while the camera moves. On (default): during
+          ParaView's interactive renders (the view asks for 5 frames a
+          second while you rotate) the volume is drawn on a coarser pixel
+          grid, Image Sample Distance times coarser, chosen from the last
+          frame's time against the time the view allows (as VTK's ray-cast
+          mappers do), and scaled up; still renders (when the camera stops)
+          are drawn at Minimum Image Sample Distance, 1: the full image.
+          Above the view's LOD Threshold (Settings, Render View, 20 MB by
+          default) ParaView shows its own stand-in while you rotate instead
+          of calling the volume at all: raise the threshold to see the
+          reduced volume (README, "Interactive rendering"). Off: every
+          render is drawn at Image Sample Distance.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ImageSampleDistance"
+                            label="Image Sample Distance"
+                            command="SetImageSampleDistance"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100" />
+        <Documentation>
+          With Auto Adjust Sample Distances off: viewport pixels per drawn
+          pixel along each axis, for every render (1: the full image).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="AutoAdjustSampleDistances"
+                                   value="0" />
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumImageSampleDistance"
+                            label="Minimum Image Sample Distance"
+                            command="SetMinimumImageSampleDistance"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100" />
+        <Documentation>
+          With Auto Adjust Sample Distances on: the finest grid, and the one
+          still renders are drawn at (1: the full image).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="AutoAdjustSampleDistances"
+                                   value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumImageSampleDistance"
+                            label="Maximum Image Sample Distance"
+                            command="SetMaximumImageSampleDistance"
+                            number_of_elements="1"
+                            default_values="10"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100" />
+        <Documentation>
+          With Auto Adjust Sample Distances on: the coarsest grid an
+          interactive render may use (10: a tenth of the view's width).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="AutoAdjustSampleDistances"
+                                   value="1" />
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="VectorMode"
                          command="SetVectorMode"
                          number_of_elements="1"
@@ -243,6 +319,16 @@
                             panel_visibility="advanced">
         <Documentation>Wall-clock seconds of the whole last frame of the mapper.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastImageSampleDistance"
+                            label="Last Image Sample Distance"
+                            command="GetLastImageSampleDistance"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <Documentation>
+          The image sample distance the last frame was drawn at (1: the full
+          image; above 1 after an interactive render).
+        </Documentation>
+      </DoubleVectorProperty>
     </Proxy>
 
     <!-- Server side of the mode's registration: see the comment at the top
@@ -333,6 +419,10 @@
               <Property name="Ordering" />
               <Property name="ABufferMemoryBudget" />
               <Property name="CellScalarsToPoints" />
+              <Property name="AutoAdjustSampleDistances" />
+              <Property name="ImageSampleDistance" />
+              <Property name="MinimumImageSampleDistance" />
+              <Property name="MaximumImageSampleDistance" />
               <Property name="LastOrderingUsed" />
               <Property name="LastFrameFellBack" />
               <Property name="NumberOfTetrahedra" />
@@ -341,6 +431,7 @@
               <Property name="LastDecomposeTime" />
               <Property name="LastDrawTime" />
               <Property name="LastRenderTime" />
+              <Property name="LastImageSampleDistance" />
               <Hints>
                 <PropertyWidgetDecorator type="CompositeDecorator">
                   <Expression type="and">
@@ -395,6 +486,10 @@
               <Property name="Ordering" />
               <Property name="ABufferMemoryBudget" />
               <Property name="CellScalarsToPoints" />
+              <Property name="AutoAdjustSampleDistances" />
+              <Property name="ImageSampleDistance" />
+              <Property name="MinimumImageSampleDistance" />
+              <Property name="MaximumImageSampleDistance" />
               <Property name="LastOrderingUsed" />
               <Property name="LastFrameFellBack" />
               <Property name="NumberOfTetrahedra" />
@@ -403,6 +498,7 @@
               <Property name="LastDecomposeTime" />
               <Property name="LastDrawTime" />
               <Property name="LastRenderTime" />
+              <Property name="LastImageSampleDistance" />
               <Hints>
                 <PropertyWidgetDecorator type="CompositeDecorator">
                   <Expression type="and">

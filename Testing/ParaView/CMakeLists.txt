@@ -126,3 +126,17 @@ if (PT_PVSERVER AND PT_PVPYTHON)
 else ()
   message(STATUS "pvserver or pvpython not found: ParaViewPTClientServer not added")
 endif ()
+
+# ParaViewPTInteractive: ParaView's interactive renders (InteractiveRender)
+# reach the mapper as interactive frames, still renders at distance 1 and
+# unchanged, the LOD threshold decides whether the mapper is called while
+# rotating, the interaction properties reach the mapper (no timings).
+add_test(NAME ParaViewPTInteractive
+  COMMAND "${pt_pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPTInteractive.py"
+    --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+    -T "${PT_TEST_OUTPUT_DIR}")
+set_tests_properties(ParaViewPTInteractive PROPERTIES
+  LABELS "paraview;rendering"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
+  FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
+  TIMEOUT 300)

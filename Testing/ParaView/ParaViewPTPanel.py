@@ -11,7 +11,8 @@
   the group labelled like ParaView's "Volume Rendering" (5.11's panel puts
   groups of one label under one header), each one's visibility hints
   (all: our mode selected; Integration Form: classic only; A-buffer budget:
-  the orderings that may use the A-buffer), the entry texts, numbers still
+  the orderings that may use the A-buffer; Image Sample Distance: with
+  auto-adjustment off, its minimum and maximum: on), the entry texts, numbers still
   accepted for them, and the read-only properties after a render.
 The mapper's own getters need the build tree's Python package on PYTHONPATH
 (ctest sets it).
@@ -90,9 +91,10 @@ def panel():
         for j in range(group.GetNumberOfProperties()):
             groups.setdefault(proxy.GetPropertyName(group.GetProperty(j)), []).append(group.GetXMLLabel())
     ours = ["Method", "IntegrationForm", "OpacityModel", "Ordering", "ABufferMemoryBudget",
-            "CellScalarsToPoints", "LastOrderingUsed", "LastFrameFellBack", "NumberOfTetrahedra",
-            "LastNumberOfCellsInCycles", "LastSortTime", "LastDecomposeTime", "LastDrawTime",
-            "LastRenderTime"]
+            "CellScalarsToPoints", "AutoAdjustSampleDistances", "ImageSampleDistance",
+            "MinimumImageSampleDistance", "MaximumImageSampleDistance", "LastOrderingUsed",
+            "LastFrameFellBack", "NumberOfTetrahedra", "LastNumberOfCellsInCycles", "LastSortTime",
+            "LastDecomposeTime", "LastDrawTime", "LastRenderTime", "LastImageSampleDistance"]
     check(groups.get("SelectMapper") == [GROUP], "Select Mapper is in ParaView's group '%s'" % GROUP)
     for name in ours:
         check(groups.get(name) == [GROUP], "%s in a group labelled '%s' (got %s)"
@@ -103,7 +105,12 @@ def panel():
           "Integration Form shown for Method = Classic (0) only")
     check(decorators(proxy.GetProperty("ABufferMemoryBudget")) == [("Ordering", "0 3")],
           "A-buffer budget shown for Automatic and Order Independent only")
-    for name in ("Method", "OpacityModel", "Ordering", "CellScalarsToPoints"):
+    check(decorators(proxy.GetProperty("ImageSampleDistance")) == [("AutoAdjustSampleDistances", "0")],
+          "Image Sample Distance shown with auto-adjustment off only")
+    for name in ("MinimumImageSampleDistance", "MaximumImageSampleDistance"):
+        check(decorators(proxy.GetProperty(name)) == [("AutoAdjustSampleDistances", "1")],
+              "%s shown with auto-adjustment on only" % name)
+    for name in ("Method", "OpacityModel", "Ordering", "CellScalarsToPoints", "AutoAdjustSampleDistances"):
         check(decorators(proxy.GetProperty(name)) == [], "%s shown for both methods" % name)
     for name in ours:
         p = proxy.GetProperty(name)
