@@ -211,15 +211,17 @@ public:
    * shared among its renderers and props; interactors raise the rate while
    * the user drags, vtkRenderWindowInteractor's DesiredUpdateRate 15 against
    * its StillUpdateRate 0.0001, ParaView's interactive renders 5 against its
-   * still renders' 0.002). The volume is then drawn on a pixel grid
-   * ImageSampleDistance times coarser than the viewport, (W/k) x (H/k)
-   * pixels with the projection unchanged, and the composite scales it up
+   * still renders' 0.002). The volume is then drawn on a pixel grid k
+   * times coarser than the viewport (k the image sample distance),
+   * ceil(W/k) x ceil(H/k) pixels with the projection unchanged, and the composite scales it up
    * with bilinear weights (the opaque scene's depth is taken at the coarse
    * resolution too, see ptRenderTarget.h). Both methods, every ordering.
    *
    * AutoAdjustSampleDistances on (default): for an interactive frame the
    * distance follows the last frame's time t of this renderer and volume
-   * against the time allocated a, k <- k sqrt(t / a) (VTK's rule: frames
+   * (the mapper's wall time, the input's update left out; with
+   * SynchronizeTiming off a GPU may still be rasterizing) against the time
+   * allocated a, k <- k sqrt(t / a) (VTK's rule: frames
    * slower than allowed raise it, faster ones lower it), clamped to
    * [MinimumImageSampleDistance, MaximumImageSampleDistance]. A still frame,
    * one whose render window asks for less than 1 frame a second (VTK's and

@@ -117,8 +117,10 @@ Output
                       15, ParaView for 5; at least 1), then as still frames (the
                       window asking for 0.0001, as when the camera stops). The
                       mapper's AutoAdjustSampleDistances then draws the
-                      interactive frames on a grid ImageSampleDistance times
-                      coarser (vtkPTVolumeMapper.h). The JSON line's median_s
+                      interactive frames on a coarser pixel grid, its image
+                      sample distance following each frame's time against
+                      the 1/RATE s allowed (vtkPTVolumeMapper.h, at most 10
+                      times coarser). The JSON line's median_s
                       and image_sample_distance are the still frames', and
                       "interactive" adds the drag's:
                       {"desired_update_rate":RATE,"allocated_s":median,
