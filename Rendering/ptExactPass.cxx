@@ -545,8 +545,10 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
     vtkNew<vtkCamera> rayCamera;
     rayCamera->DeepCopy(cam);
     rayCamera->SetClippingRange(0.5 * cam->GetDistance(), 2.0 * cam->GetDistance());
-    const double aspect =
-      frame.Size[1] > 0 ? static_cast<double>(frame.Size[0]) / frame.Size[1] : 1.0;
+    // The renderer's aspect, as the projection's (a reduced image keeps it).
+    const double aspect = frame.ViewportSize[1] > 0
+      ? static_cast<double>(frame.ViewportSize[0]) / frame.ViewportSize[1]
+      : 1.0;
     double rayWorldToClip[16], rayClipToWorld[16];
     vtkMatrix4x4::Multiply4x4(
       rayCamera->GetCompositeProjectionTransformMatrix(aspect, -1, 1)->GetData(), shift,
