@@ -82,7 +82,13 @@ def parse_args():
     ap.add_argument("--methods", help="comma-separated subset of: " + ", ".join(METHODS))
     ap.add_argument("--scenes", help="comma-separated scenes, each optionally scene:view+view")
     ap.add_argument("--scaling", help="comma-separated tetrahedra counts of the scaling series")
-    ap.add_argument("--no-scaling", action="store_true")
+    ap.add_argument("--no-scaling", action="store_true", help="neither scaling series")
+    ap.add_argument("--scaling-nc", help="comma-separated made scenes of the non-convex scaling "
+                    "series (default: casting-x1,fertility-x1,casting-x8,fertility-x8; '' none)")
+    ap.add_argument("--nonconvex-size", type=int, help="image size of the non-convex scenes "
+                    "(default 512)")
+    ap.add_argument("--nonconvex-frames", type=int, help="interleaved orbit steps on the "
+                    "non-convex scenes (default 8 quick, 20 full)")
     ap.add_argument("--separate-nodes", action="store_true",
                     help="keep colour and opacity nodes apart in tf.json (shows VTK's integrators "
                     "reading opacity at the colour nodes only; see merge_nodes)")

@@ -34,7 +34,7 @@ def chart_pareto(rows, methods, path):
     import matplotlib.pyplot as plt
     views = []
     for r in rows:
-        if r["series"] == "scenes" and r.get("median_s") is not None \
+        if r["series"] in ("scenes", "nonconvex") and r.get("median_s") is not None \
                 and (r["scene"], r["view"]) not in views:
             views.append((r["scene"], r["view"]))
     if not views:
@@ -86,7 +86,7 @@ def chart_pareto(rows, methods, path):
     save_png(fig, path)
 
 
-def chart_scaling(rows, methods, path):
+def chart_scaling(rows, methods, path, nc_methods=()):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -102,11 +102,30 @@ def chart_scaling(rows, methods, path):
         c, mk = STYLE[m]
         ax.errorbar(n, 1e3 * t, yerr=[1e3 * (t - lo), 1e3 * (hi - t)], color=c, marker=mk,
                     capsize=2, label=m, lw=1.2, ms=5, mec="k", mew=0.4)
+    # The non-convex series (made meshes, their own view): dashed, open markers, each point
+    # named by its mesh.
+    nc = [r for r in rows if r["series"] == "scaling-nc" and r.get("median_s") is not None]
+    for m in nc_methods:
+        pts = sorted((r["tetrahedra"], r["median_s"], r["min_s"], r["max_s"], r["scene"])
+                     for r in nc if r["method"] == m)
+        if not pts:
+            continue
+        n, t, lo, hi = (np.array([p[k] for p in pts]) for k in range(4))
+        c, mk = STYLE[m]
+        ax.errorbar(n, 1e3 * t, yerr=[1e3 * (t - lo), 1e3 * (hi - t)], color=c, marker=mk,
+                    capsize=2, label="%s, non-convex" % m, lw=1.0, ls="--", ms=6, mfc="none",
+                    mec=c, mew=1.0)
+        if m == "vtk-pt":
+            for p in pts:
+                ax.annotate(p[4], (p[0], 1e3 * p[1]), fontsize=6, xytext=(3, 4),
+                            textcoords="offset points")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("tetrahedra")
     ax.set_ylabel("median ms / frame (bars: min-max)")
-    ax.set_title("Scaling: binary star, %dx%d" % (rows[0]["width"], rows[0]["height"]), fontsize=10)
+    ax.set_title("Scaling: binary star (solid)%s, %dx%d" % (
+        ", non-convex meshes (dashed)" if nc else "", rows[0]["width"], rows[0]["height"]),
+        fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
     # Stage breakdown of our methods
@@ -120,6 +139,16 @@ def chart_scaling(rows, methods, path):
                                (dr, "draw", "#17becf")):
             ax2.plot(n, 1e3 * val, ls=ls, color=col, marker="o", ms=3,
                      label="%s: %s" % (m.split("-")[0], name))
+    for m, ls in (("classic-auto", ":"), ("exact-auto", "-.")):
+        pts = sorted((r["tetrahedra"], r.get("sort_s"), r.get("decompose_s"), r.get("draw_s"))
+                     for r in nc if r["method"] == m and r.get("sort_s") is not None)
+        if not pts or m not in nc_methods:
+            continue
+        n, so, de, dr = map(np.array, zip(*pts))
+        for val, name, col in ((so, "sort", "#8c564b"), (de, "classify+decompose", "#e377c2"),
+                               (dr, "draw", "#17becf")):
+            ax2.plot(n, 1e3 * val, ls=ls, color=col, marker="x", ms=4,
+                     label="%s, non-convex: %s" % (m, name))
     ax2.set_xscale("log")
     ax2.set_yscale("log")
     ax2.set_xlabel("tetrahedra")
@@ -148,8 +177,11 @@ def chart_contact(rows, refs_by_view, scene, view, methods, path):
     ax.imshow(refs_by_view["linear-tau"])
     ax.set_title("reference\nlinear-tau", fontsize=6)
     ax = fig.add_subplot(grid[1, 0])
-    ax.imshow(refs_by_view["vtk"])
-    ax.set_title("reference, vtk model", fontsize=6)
+    if "vtk" in refs_by_view:
+        ax.imshow(refs_by_view["vtk"])
+        ax.set_title("reference, vtk model", fontsize=6)
+    else:
+        ax.axis("off")
     im = None
     for i, (m, r) in enumerate(items, start=1):
         img = np.load(r["image"])
@@ -188,14 +220,25 @@ def write_charts(rows, scenes, cfg, out_dir, tiny):
     """pareto.png, scaling.png (when there is a scaling series, not in --tiny) and a contact
     sheet for each of the hardest scene-views (old sheets removed); -> the files' names."""
     charts = []
-    chart_pareto(rows, cfg["methods"], os.path.join(out_dir, "pareto.png"))
+    methods = list(cfg["methods"]) + [m for m in cfg.get("nonconvex_methods", [])
+                                      if m not in cfg["methods"]]
+    chart_pareto(rows, methods, os.path.join(out_dir, "pareto.png"))
     charts.append("pareto.png")
-    if any(r["series"] == "scaling" for r in rows) and not tiny:
-        chart_scaling(rows, cfg["methods"], os.path.join(out_dir, "scaling.png"))
+    if any(r["series"] in ("scaling", "scaling-nc") for r in rows) and not tiny:
+        chart_scaling(rows, cfg["methods"], os.path.join(out_dir, "scaling.png"),
+                      cfg.get("scaling_nc_methods", ()))
         charts.append("scaling.png")
     for p in os.listdir(out_dir):
         if p.startswith("contact-") and p.endswith(".png"):
             os.remove(os.path.join(out_dir, p))
+    for s in scenes:  # the non-convex scenes, each method's image beside the reference
+        if s.get("group") and s.get("refs"):
+            for v in s["views"]:
+                if any(get(rows, s["name"], v, m) for m in cfg["nonconvex_methods"]):
+                    name = "contact-%s-%s.png" % (s["name"], v)
+                    chart_contact(rows, s["refs"][v], s["name"], v, cfg["nonconvex_methods"],
+                                  os.path.join(out_dir, name))
+                    charts.append(name)
     for sname, v in hardest_views(rows, cfg["hardest"], tiny):
         s = next(x for x in scenes if x["name"] == sname)
         name = "contact-%s-%s.png" % (sname, v)

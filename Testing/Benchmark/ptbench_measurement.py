@@ -218,7 +218,8 @@ def image_errors(img, ref):
 def summarize_view(scene, view, method, cfg, info, status, load, refs):
     import numpy as np
     m = METHODS[method]
-    row = dict(series="scaling" if scene["name"].startswith("star-") else "scenes",
+    row = dict(series=scene.get("series") or (
+        "scaling" if scene["name"].startswith("star-") else "scenes"),
                scene=scene["name"], view=view, tetrahedra=scene["tets"], method=method,
                family=m["family"], label=m["label"], model=compared_model(method),
                width=cfg["size"], height=cfg["size"], load1=round(load, 2))
@@ -256,6 +257,9 @@ def summarize_view(scene, view, method, cfg, info, status, load, refs):
     if info.get("image_vtk_model"):
         r2 = image_errors(np.load(info["image_vtk_model"]), refs["vtk"])
         row["rmse_vtk_model"], row["psnr_vtk_model_db"], row["max_err_vtk_model"] = r2[:3]
+    for k in ("first_ordering_used", "mesh_is_convex", "cells_in_cycles"):
+        if k in info:
+            row[k] = info[k]
     row["notes"] = "; ".join(info.get("notes", []))
     return row
 
@@ -277,13 +281,13 @@ def log_row(row):
         log("  %-17s %-10s %s %s" % (m, v, row["status"], row.get("notes", "")))
 
 
-def scene_references(s, size, cache):
-    """{view: {model: uint8 reference image}} for both opacity models (cached; logs the time
-    of those rendered now)."""
+def scene_references(s, size, cache, models=("linear-tau", "vtk")):
+    """{view: {model: uint8 reference image}} for the opacity models (both by default; cached;
+    logs the time of those rendered now)."""
     refs = {}
     for v in s["views"]:
         refs[v] = {}
-        for model in ("linear-tau", "vtk"):
+        for model in models:
             refs[v][model], dt = reference_image(s, v, model, size, cache)
             if dt:
                 log("  reference %s/%s %s: %.2f s" % (s["name"], v, model, dt))
@@ -337,11 +341,12 @@ def measure_view(s, v, methods, cfg, mode, refs, run):
     return by_method, gl
 
 
-def measure_memory(s, v, ran, by_method, cfg, run, timeouts):
+def measure_memory(s, v, ran, by_method, cfg, run, timeouts, include_first=False):
     """A memory worker of its own for every method that ran but the first of a shared worker
-    (nothing ran before it there); its peak replaces the shared worker's in the row."""
+    (nothing ran before it there; include_first: that one too); its peak replaces the shared
+    worker's in the row."""
     ok = [m for m in ran if by_method[m].get("median_s") is not None
-          and by_method[m].get("position") != 1]
+          and (include_first or by_method[m].get("position") != 1)]
     mem, _ = run_workers(s, v, ok, cfg, run["cache"], run["env"], run["image_dir"], timeouts,
                          separate=True, memory_only=True) if ok else ({}, None)
     parts = []
@@ -353,7 +358,9 @@ def measure_memory(s, v, ran, by_method, cfg, run, timeouts):
             row["mem_delta_mib"] = o["info"]["mem_delta_mib"]
             row["mem_from"] = "own process"
             parts.append("%s %+.0f (shared %+.0f)" % (m, row["mem_delta_mib"],
-                                                      row["mem_shared_delta_mib"]))
+                                                      row["mem_shared_delta_mib"])
+                         if row.get("mem_shared_delta_mib") is not None
+                         else "%s %+.0f" % (m, row["mem_delta_mib"]))
         else:
             row["notes"] = "; ".join(x for x in (row.get("notes"), (
                 "memory from the shared process: its own process %s"
@@ -402,14 +409,130 @@ def measure_pair(s, v, a, b, cfg, run):
     return p
 
 
+def run_group(scene, view, methods, cfg, cache, env, image_dir, report_gl=False):
+    """The interleaved group (ptbench_workers.run_group) in its own worker; -> (result or None,
+    status, load, OpenGL description or None, {method: first_frame_s} of those set up)."""
+    spec = worker_spec(scene, view, cfg, image_dir, group=list(methods), report_gl=report_gl)
+    log_path = os.path.join(image_dir, "%s-%s-group.log" % (scene["name"], view))
+    load = os.getloadavg()[0]
+    proc, logf, spec_path = start_worker(spec, cache, env, log_path)
+    reader = RecordReader(spec["result_path"])
+    result, gl, status = None, None, "ok"
+    started = time.monotonic()
+    while True:
+        try:
+            rc = proc.wait(timeout=0.5)
+        except subprocess.TimeoutExpired:
+            rc = None
+        for rec in reader.new():
+            if rec.get("event") == "gl":
+                gl = rec["gl"]
+            elif rec.get("event") == "setup":
+                log("  %-17s %-10s set up, first frame %.2f s" % (rec["method"], view,
+                                                                 rec["first_frame_s"]))
+            elif rec.get("event") == "group":
+                result = rec
+        if rc is not None:
+            if rc != 0:
+                status = "crashed (%s, see %s)" % (describe_exit(rc), log_path)
+            break
+        if time.monotonic() - started > cfg["group_timeout"]:
+            proc.kill()
+            proc.wait()
+            status = "timeout (%d s)" % cfg["group_timeout"]
+            break
+    logf.close()
+    for p in (spec_path, spec["result_path"]):
+        if os.path.exists(p):
+            os.remove(p)
+    if result is None and status == "ok":
+        status = "no result (see %s)" % log_path
+    return result, status, load, gl
+
+
+def measure_group(s, v, methods, cfg, run, refs):
+    """A non-convex scene: every method in one window, frames interleaved (run_group), rows as
+    the shared worker's; each of ours against VTK PT's frames at the same cameras; memory from
+    the short workers. -> (rows by method, the group's summary for results.json or None)."""
+    gcfg = dict(cfg, size=s["size"], frames=cfg["group_frames"],
+                max_orbit_s=cfg["group_max_s"])
+    result, status, load, gl = run_group(s, v, methods, gcfg, run["cache"], run["env"],
+                                         run["image_dir"], report_gl=run["gl"] is None)
+    run["gl"] = run["gl"] or gl
+    by_method = {}
+    for m in methods:
+        info = result["infos"].get(m) if result else None
+        row = summarize_view(s, v, m, gcfg, info, status, load, refs)
+        row["worker"] = "group" if info else None
+        if info:
+            row["mem_from"] = "not measured"
+        by_method[m] = row
+        log_row(row)
+    if result is None:
+        log("  group %s: %s" % (v, status))
+        return by_method, None
+    if cfg["memory_processes"]:
+        # Every method's memory from its own process (in the group they are all loaded).
+        measure_memory(s, v, methods, by_method, gcfg, run, {}, include_first=True)
+    times = {m: sorted(t) for m, t in result["paired"].items()}
+    med = {m: t[len(t) // 2] for m, t in times.items() if t}
+    g = dict(scene=s["name"], view=v, tetrahedra=s["tets"], size=s["size"],
+             convexity=s.get("convexity"), frames=min(len(t) for t in times.values()),
+             load1=load, hidden_mapper_idle=result.get("hidden_mapper_idle"),
+             toggle_method=result.get("toggle_method"), toggle_ratio=result.get("toggle_ratio"),
+             order=list(methods), medians_s=med, methods={})
+    base = med.get("vtk-pt")
+    for m in methods:
+        r = by_method[m]
+        e = dict(median_s=med.get(m), ordering_used=r.get("ordering_used"),
+                 stages_s=[r.get("sort_s"), r.get("decompose_s"), r.get("draw_s")],
+                 mapper_s=r.get("mapper_s"), psnr_db=r.get("psnr_db"), max_err=r.get("max_err"),
+                 mem_delta_mib=r.get("mem_delta_mib"), first_frame_s=r.get("first_frame_s"))
+        if base and med.get(m):
+            e["vtk_pt_over_this"] = base / med[m]
+            r["vtk_pt_ratio"] = e["vtk_pt_over_this"]
+        g["methods"][m] = e
+    log("  group %s: %d frames each, interleaved on one window; hidden mappers %s; %s hidden / "
+        "removed %.2fx; VTK PT %.0f ms; VTK PT / ours: %s" % (
+            v, g["frames"], "idle" if g["hidden_mapper_idle"] else "RAN", g["toggle_method"],
+            g["toggle_ratio"] or 0, 1e3 * (base or 0), ", ".join(
+                "%s %.2fx" % (m, e["vtk_pt_over_this"]) for m, e in g["methods"].items()
+                if "vtk_pt_over_this" in e and m != "vtk-pt")))
+    return by_method, g
+
+
 def measure_scenes(scenes, cfg, mode, tiny, run):
     """Every scene: its references, every view's methods, the targets' interleaved pairs.
     run: dict(cache, env, image_dir, separate, gl=None); run["gl"] is set to the OpenGL
     description of the first worker. -> (rows, paired rows); each scene keeps its
     references in s["refs"] for the contact sheets."""
     rows, paired_rows = [], []
+    run.setdefault("groups", [])
     for s in scenes:
         views = list(s["views"])
+        if s.get("group"):
+            methods = cfg["nonconvex_methods"]
+            refs = scene_references(s, s["size"], run["cache"], models=cfg["nonconvex_models"])
+            log("%s: %d tetrahedra, views %s, %dx%d, interleaved" % (
+                s["name"], s["tets"], ", ".join(views), s["size"], s["size"]))
+            for v in views:
+                by_method, g = measure_group(s, v, methods, cfg, run, refs[v])
+                rows.extend(by_method[m] for m in methods)
+                if g:
+                    run["groups"].append(g)
+            s["refs"] = refs
+            continue
+        if s.get("series") == "scaling-nc":
+            methods = cfg["scaling_nc_methods"]
+            refs = scene_references(s, cfg["size"], run["cache"])
+            log("%s: %d tetrahedra, view %s (non-convex scaling series)" % (
+                s["name"], s["tets"], ", ".join(views)))
+            for v in views:
+                by_method, gl = measure_view(s, v, methods, cfg, mode, refs[v], run)
+                run["gl"] = run["gl"] or gl
+                rows.extend(by_method[m] for m in methods)
+            s["refs"] = refs
+            continue
         methods = cfg["scaling_methods"] if s["name"].startswith("star-") and not tiny \
             else cfg["methods"]
         refs = scene_references(s, cfg["size"], run["cache"])

@@ -3,7 +3,7 @@ modes (quick, --full, --tiny) that choose methods, scenes, sizes and frames."""
 import sys
 import time
 
-from ptbench_scenes import REAL, VIEWS
+from ptbench_scenes import MADE, REAL, VIEWS
 
 
 # name -> description. family: ours / vtk. model: opacity model it is compared under.
@@ -70,6 +70,22 @@ def mode_config(args):
                    max_tets={"vtk-zsweep": 20_000}, skip_views={("vtk-zsweep", "inside")},
                    view_timeout={("vtk-zsweep", "inside"): 120},
                    paired_frames=20, paired_max_s=30)
+    # Non-convex meshes made from ../shared/data (ptbench_scenes.MADE): every method in one
+    # window, frames interleaved with VTK PT (ptbench_workers.run_group), at nonconvex_size;
+    # and a non-convex scaling series beside the binary stars, at the mode's size.
+    if args.tiny:
+        cfg.update(nonconvex=[], scaling_nc=[])
+    else:
+        cfg.update(nonconvex=[("isabel-ring", ["persp-open"]), ("casting-x8", ["persp-open"])]
+                   + ([("fertility-x8", ["persp-open"])] if args.full else []),
+                   nonconvex_size=512,
+                   nonconvex_methods=["vtk-pt", "classic-auto", "exact-auto", "classic-mpvo",
+                                      "classic-abuffer", "exact-mpvo", "exact-abuffer"],
+                   nonconvex_models=("linear-tau",),
+                   group_frames=20 if args.full else 8, group_max_s=300 if args.full else 120,
+                   group_timeout=3600 if args.full else 900,
+                   scaling_nc=["casting-x1", "fertility-x1", "casting-x8", "fertility-x8"],
+                   scaling_nc_methods=["classic-auto", "exact-auto", "vtk-pt"])
     cfg["no_skip"] = args.no_skip
     cfg["memory_processes"] = not args.no_memory_processes
     if args.timeout:
@@ -88,16 +104,30 @@ def mode_config(args):
         wanted = args.scenes.split(",")
         known = dict(cfg["scenes"])
         out = []
+        cfg["nonconvex"] = [(w.partition(":")[0], ["persp-open"]) for w in wanted
+                            if w.partition(":")[0] in MADE]
         for w in wanted:
             name, _, views = w.partition(":")
+            if name in MADE:
+                continue
             default = ["paper"] if name == "builtin" or name.startswith("star") else ["persp-low"]
             views = views.split("+") if views else known.get(name, default)
             out.append((name, views))
         cfg["scenes"] = out
+    if args.nonconvex_size:
+        cfg["nonconvex_size"] = args.nonconvex_size
+    if args.nonconvex_frames:
+        cfg["group_frames"] = args.nonconvex_frames
     if args.no_scaling:
         cfg["scaling"] = []
+        cfg["scaling_nc"] = []
     if args.scaling:
         cfg["scaling"] = [int(float(s)) for s in args.scaling.split(",") if s]
+    if args.scaling_nc is not None:
+        cfg["scaling_nc"] = [n for n in args.scaling_nc.split(",") if n]
+    for n in cfg["scaling_nc"] + [n for n, _ in cfg["nonconvex"]]:
+        if n not in MADE:
+            sys.exit("ptbench: unknown non-convex scene '%s' (known: %s)" % (n, ", ".join(MADE)))
     for m in cfg["methods"]:
         if m not in METHODS:
             sys.exit("ptbench: unknown method '%s' (known: %s)" % (m, ", ".join(METHODS)))

@@ -23,7 +23,8 @@ CSV_FIELDS = ["series", "scene", "view", "tetrahedra", "method", "family", "mode
               "mem_shared_delta_mib", "mem_shared_rss_before_mib", "rmse", "psnr_db", "max_err",
               "bad_px",
               "rmse_vtk_model", "psnr_vtk_model_db", "max_err_vtk_model", "triangles",
-              "cells_behind_eye", "ordering_used", "abuffer_fragments", "abuffer_fallback_frames",
+              "cells_behind_eye", "ordering_used", "first_ordering_used", "mesh_is_convex",
+              "cells_in_cycles", "vtk_pt_ratio", "abuffer_fragments", "abuffer_fallback_frames",
               "load1", "worker", "position", "worker_wall_s", "notes", "label"]
 
 
@@ -217,6 +218,72 @@ def scaling_table(rows, methods):
     return "\n".join(lines)
 
 
+def scaling_nc_table(rows, methods):
+    """The non-convex scaling series: one column per mesh (its name and size)."""
+    cols = sorted({(r["tetrahedra"], r["scene"]) for r in rows if r["series"] == "scaling-nc"})
+    if not cols:
+        return ""
+    lines = ["| method | " + " | ".join("%s %s" % (n, human(t)) for t, n in cols) + " |",
+             "|---|" + "---:|" * len(cols)]
+    for m in methods:
+        cells = []
+        for t, n in cols:
+            r = get(rows, n, "scaling", m)
+            cells.append("%.0f ms" % (1e3 * r["median_s"]) if r else "-")
+        if any(c != "-" for c in cells):
+            lines.append("| %s | %s |" % (m, " | ".join(cells)))
+    return "\n".join(lines)
+
+
+def ms(x):
+    return "-" if x is None else "%.0f" % (1e3 * x)
+
+
+def nonconvex_text(groups, rows):
+    """summary.md's section on the non-convex meshes: per mesh, every method's interleaved
+    median, the ratio VTK PT / it from the same orbit steps, the ordering that drew, the stage
+    timers, the error against the exact image and the peak memory."""
+    if not groups:
+        return ""
+    out = ["Non-convex meshes made from ../shared/data (README.md next to ptbench.py, "
+           "\"Non-convex meshes\"): every method on one window, frames interleaved on one "
+           "orbit (setup order, then reversed, every step: A B .. B A), the others hidden. "
+           "Ratio = VTK PT's median / the method's median over the same steps (higher is "
+           "better). Stages: our mapper's timers (SynchronizeTiming on), medians of the "
+           "interleaved frames. Error: the first frame against vtkPTReferenceRenderer's exact "
+           "image (linear-tau) at the same size and camera."]
+    for g in groups:
+        c = g.get("convexity") or {}
+        out.append("")
+        out.append("**%s/%s**, %d tetrahedra, %dx%d, %d steps%s; vtkPTMPVOSort: %s, %s "
+                   "component(s), %s reflex boundary edges; hidden mappers %s, %s hidden / "
+                   "removed %.2fx." % (
+                       g["scene"], g["view"], g["tetrahedra"], g["size"], g["size"], g["frames"],
+                       ", load %.1f" % g["load1"] if g.get("load1") is not None else "",
+                       "convex" if c.get("convex") else "not convex", c.get("components", "?"),
+                       c.get("reflex_edges", "?"), "idle" if g["hidden_mapper_idle"] else "RAN",
+                       g.get("toggle_method"), g.get("toggle_ratio") or 0))
+        out.append("")
+        out.append("| method | ordering used | ms / frame | VTK PT / it | sort ms | classify+"
+                   "decompose ms | draw ms | max err | PSNR dB | peak MiB over mesh |")
+        out.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+        for m in g["order"]:
+            e = g["methods"][m]
+            r = get(rows, g["scene"], g["view"], m) or {}
+            label = m + (" (default)" if m.endswith("-auto") else "")
+            st = e["stages_s"]
+            out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                label, e.get("ordering_used") or ("-" if m.startswith("vtk") else "?"),
+                ms(e["median_s"]),
+                "%.2fx" % e["vtk_pt_over_this"] if "vtk_pt_over_this" in e and m != "vtk-pt"
+                else "1" if m == "vtk-pt" else "-",
+                ms(st[0]), ms(st[1]), ms(st[2]),
+                "%d/255" % round(255 * e["max_err"]) if e.get("max_err") is not None else "-",
+                "%.1f" % e["psnr_db"] if e.get("psnr_db") is not None else "-",
+                "%+.0f" % r["mem_delta_mib"] if r.get("mem_delta_mib") is not None else "-"))
+    return "\n".join(out)
+
+
 def in_scaling(r):
     """The binary stars, the built-in scene's own view among them (same transfer function, camera)."""
     return r["series"] == "scaling" or (r["scene"] == "builtin" and r["view"] == "paper")
@@ -333,9 +400,12 @@ def verify_outputs(out_dir, expect_methods):
 
 def run_command(args):
     """The command that regenerates this run's kind of results (summary.md, results.json)."""
+    import shlex
+    extra = [a for a in sys.argv[1:] if a not in ("--full", "--tiny")]
     return "xvfb-run -a -s \"-screen 0 1280x1024x24 -noreset\" /usr/bin/python3 " \
            "Testing/Benchmark/ptbench.py" + (" --full" if args.full else " --tiny" if args.tiny
-                                             else "")
+                                             else "") + \
+           ("" if not extra else " " + shlex.join(extra))
 
 
 def ours_under_both_models(rows, methods):
@@ -383,7 +453,8 @@ def summary_text(run, cfg, rows, targets, charts):
     summary.append("Median time per orbit frame / PSNR of the first frame against the exact "
                    "image (linear-tau model; vtk-resample128 against VTK's model):")
     summary.append("")
-    summary.append(headline_table(rows, cfg["methods"]))
+    summary.append(headline_table(
+        [r for r in rows if r["series"] not in ("nonconvex", "scaling-nc")], cfg["methods"]))
     st = scaling_table(rows, cfg["methods"])
     if st:
         summary.append("")
@@ -391,6 +462,18 @@ def summary_text(run, cfg, rows, targets, charts):
                        "per frame:")
         summary.append("")
         summary.append(st)
+    nt = scaling_nc_table(rows, cfg.get("scaling_nc_methods", []))
+    if nt:
+        summary.append("")
+        summary.append("Scaling, non-convex meshes (ptbench_scenes.MADE, their own transfer "
+                       "function and camera, view `scaling`), median time per frame, %dx%d, "
+                       "each method's own run (not interleaved):" % (cfg["size"], cfg["size"]))
+        summary.append("")
+        summary.append(nt)
+    nc = nonconvex_text(run.get("groups"), rows)
+    if nc:
+        summary.append("")
+        summary.append(nc)
     both = ours_under_both_models(rows, cfg["methods"])
     if both:
         summary.append("")
@@ -429,6 +512,6 @@ def write_results_json(path, run, cfg, scenes, rows, targets, charts):
                                           "vtk-resample128: vtk",
                            processes=design_text(run["separate"], cfg["memory_processes"])),
                rows=[{k: v for k, v in r.items() if k != "image"} for r in rows],
-               targets=targets, charts=charts)
+               targets=targets, nonconvex=run.get("groups", []), charts=charts)
     with open(path, "w") as f:
         json.dump(clean(doc), f, indent=1)

@@ -26,6 +26,98 @@ REAL = [
 VIEWS = ["persp-low", "persp-high", "par-high", "inside"]
 
 
+# Non-convex meshes the benchmark makes from ../shared/data (ptbench_meshes; README.md,
+# "Non-convex meshes"): name -> recipe. Each has one view of its own, "persp-open": a 30 degree
+# perspective camera (azimuth, elevation from the +z view; dist_scale times the distance at
+# which the bounding sphere fills the view) and a transfer function whose opacity nodes are
+# fractions of the array's range, low enough to show the inside (unit: diag / unit_div).
+# In the scaling series the same view is called "scaling" (rendered at the mode's size).
+MADE = {
+    "isabel-ring": dict(
+        file="isabel_02.vti", array="velocityMag", recipe="threshold", range=[12.0, 1e9],
+        note="Hurricane Isabel (TTK's isabel_02.vti, 125x125x25) tetrahedralized (5 per "
+             "hexahedron), cells with velocityMag >= 12 on all 4 vertices: the winds around "
+             "the eye and separate bands",
+        azimuth=20, elevation=-50, dist_scale=0.7,
+        opacity=[[0.0, 0.0], [0.05, 0.15], [0.3, 0.5], [1.0, 0.9]], unit_div=40.0),
+    "casting-x8": dict(
+        file="casting_tetgen.vtu", array="dist", recipe="subdivide", levels=1,
+        note="TetGen casting (61k tets) split 1-to-8 at its edge midpoints",
+        azimuth=30, elevation=20, dist_scale=0.85,
+        opacity=[[0.0, 0.0], [0.1, 0.3], [0.4, 0.8], [1.0, 1.0]], unit_div=60.0),
+    "fertility-x8": dict(
+        file="fertility_ftetwild.vtu", array="dist", recipe="subdivide", levels=1,
+        note="fTetWild fertility (147k tets, genus 4) split 1-to-8 at its edge midpoints",
+        azimuth=30, elevation=20, dist_scale=0.85,
+        opacity=[[0.0, 0.0], [0.1, 0.3], [0.4, 0.8], [1.0, 1.0]], unit_div=25.0),
+    "casting-x1": dict(
+        file="casting_tetgen.vtu", array="dist", recipe="subdivide", levels=0,
+        note="TetGen casting as it is (the x8 recipe's input)",
+        azimuth=30, elevation=20, dist_scale=0.85,
+        opacity=[[0.0, 0.0], [0.1, 0.3], [0.4, 0.8], [1.0, 1.0]], unit_div=60.0),
+    "fertility-x1": dict(
+        file="fertility_ftetwild.vtu", array="dist", recipe="subdivide", levels=0,
+        note="fTetWild fertility as it is (the x8 recipe's input)",
+        azimuth=30, elevation=20, dist_scale=0.85,
+        opacity=[[0.0, 0.0], [0.1, 0.3], [0.4, 0.8], [1.0, 1.0]], unit_div=25.0),
+}
+OPEN_VIEWS = ("persp-open", "scaling")
+
+
+def recipe_text(name):
+    """One line: how the mesh is made (README.md, scene.json)."""
+    r = MADE[name]
+    if r["recipe"] == "threshold":
+        hi = "" if r["range"][1] >= 1e9 else " and <= %g" % r["range"][1]
+        how = ("vtkPTTetrahedralize, then vtkThreshold (point array %s, all 4 vertices >= %g%s), "
+               "unused points removed" % (r["array"], r["range"][0], hi))
+    elif r["levels"]:
+        how = ("1-to-8 midpoint subdivision x%d (ptbench_meshes.subdivide_arrays), point array %s "
+               "interpolated linearly" % (r["levels"], r["array"]))
+    else:
+        how = "as it is, point array %s" % r["array"]
+    return "%s: %s" % (r["file"], how)
+
+
+def made_mesh(name, src):
+    """The recipe's mesh (one point array 'scalar'), made now."""
+    from projectedtetra.scene import read_dataset, tetrahedra
+    import ptbench_meshes
+    r = MADE[name]
+    tets = tetrahedra(read_dataset(src))
+    if r["recipe"] == "threshold":
+        return ptbench_meshes.thresholded(tets, r["array"], *r["range"])
+    return ptbench_meshes.subdivided(tets, r["array"], r["levels"])
+
+
+def open_view(mesh, recipe, lo, hi, diag):
+    """The recipe's "persp-open" view: (tf, camera dict)."""
+    import numpy as np
+    from projectedtetra.scene import camera_to_dict
+    from vtkmodules.vtkRenderingCore import vtkCamera
+    tf = generic_tf(lo, hi, diag, "low")
+    r = (hi - lo) or 1.0
+    tf["opacity"] = [[float(lo + f * r), float(a)] for f, a in recipe["opacity"]]
+    tf["unit_distance"] = float(diag / recipe["unit_div"])
+    b = mesh.GetBounds()
+    c = np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
+    radius = 0.5 * diag or 1.0
+    angle = 30.0
+    dist = recipe["dist_scale"] * radius / math.sin(math.radians(angle / 2))
+    cam = vtkCamera()
+    cam.SetFocalPoint(*c)
+    cam.SetPosition(*(c + [0, 0, dist]))
+    cam.SetViewUp(0, 1, 0)
+    cam.Azimuth(recipe["azimuth"])
+    cam.Elevation(recipe["elevation"])
+    cam.OrthogonalizeViewUp()
+    cam.SetViewAngle(angle)
+    cam.SetParallelProjection(0)
+    # The bounding sphere, so that the orbit never clips (the eye stays outside it).
+    cam.SetClippingRange(max(1e-3 * dist, dist - 1.05 * radius), dist + 1.05 * radius)
+    return tf, camera_to_dict(cam)
+
+
 # Binary star grids (nodes) for the scaling series: 5 tets per cell.
 def star_dims(target):
     best = None
@@ -218,6 +310,22 @@ def prepare_scene(name, views, data_dir, cache, merge=True):
                 tets = t.GetOutput()
             write_vtu(single_scalar_mesh(tets, "density"), path)
         array, file = "density", None
+    elif name in MADE:
+        recipe = MADE[name]
+        file, array = recipe["file"], recipe["array"]
+        src = os.path.join(data_dir, file) if data_dir else ""
+        if not data_dir or not os.path.exists(src):
+            return None
+        source = "%s made by the benchmark: %s (%s)" % (name, recipe_text(name), recipe["note"])
+        st = os.stat(src)
+        key = sha(src, st.st_size, st.st_mtime, {k: recipe[k] for k in
+                                                  ("array", "recipe", "range", "levels")
+                                                  if k in recipe}, "made-1")
+        path = os.path.join(cache, "%s-%s.vtu" % (name, key))
+        if not os.path.exists(path):
+            t = time.perf_counter()
+            write_vtu(made_mesh(name, src), path)
+            log("  made %s in %.1f s: %s" % (name, time.perf_counter() - t, recipe_text(name)))
     else:
         entry = [r for r in REAL if r[0] == name]
         if not entry:
@@ -238,10 +346,17 @@ def prepare_scene(name, views, data_dir, cache, merge=True):
     scene = dict(name=name, mesh_path=path, tets=mesh.GetNumberOfCells(),
                  points=mesh.GetNumberOfPoints(), source=source, data_file=file,
                  array=array, range=[lo, hi], views={})
-    generic = [v for v in views if v != "paper"]
+    if name in MADE:
+        scene["convexity"] = cached_convexity(mesh, path)
+    generic = [v for v in views if v != "paper" and v not in OPEN_VIEWS]
     cams = make_cameras(mesh, generic)
     for view in views:
-        if view == "paper":
+        if view in OPEN_VIEWS:
+            if name not in MADE:
+                raise SystemExit("ptbench: view %s is only for the made scenes (%s)"
+                                 % (view, ", ".join(MADE)))
+            tf, camera = open_view(mesh, MADE[name], lo, hi, diag)
+        elif view == "paper":
             prop = vtkVolumeProperty()
             pt.vtkPTBuiltInScene.ConfigureProperty(prop)
             bg = [0.0, 0.0, 0.0]
@@ -259,6 +374,20 @@ def prepare_scene(name, views, data_dir, cache, merge=True):
     return scene
 
 
+def cached_convexity(mesh, path):
+    """ptbench_meshes.convexity of the cached mesh, itself cached beside it (.json)."""
+    import json
+    import ptbench_meshes
+    jpath = path[:-4] + "-convexity.json"
+    if os.path.exists(jpath):
+        with open(jpath) as f:
+            return json.load(f)
+    c = ptbench_meshes.convexity(mesh)
+    with open(jpath, "w") as f:
+        json.dump(c, f)
+    return c
+
+
 def write_scene_files(scene, out_dir, size):
     """scenes/<scene>/<view>/: tf.json, camera.json and scene.json (where the scene comes from,
     and the ptrender command that renders it)."""
@@ -272,12 +401,16 @@ def write_scene_files(scene, out_dir, size):
                 "source": scene["source"], "data_file": scene["data_file"],
                 "point_array": scene["array"], "size": [size, size],
                 "ptrender": ptrender_command(scene, view, size)}
+        if scene["name"] in MADE:
+            info["recipe"] = recipe_text(scene["name"])
+            info["mesh_file"] = "<cache>/" + os.path.basename(scene["mesh_path"])
+            info["convexity"] = scene.get("convexity")
         write_json(os.path.join(d, "scene.json"), info)
 
 
 def ptrender_command(scene, view, size):
     d = "Testing/Benchmark/results/scenes/%s/%s" % (scene["name"], view)
-    if scene["data_file"]:
+    if scene["data_file"] and scene["name"] not in MADE:
         inp = "--input ../shared/data/%s --scalar %s " % (scene["data_file"], scene["array"])
     elif scene["name"] == "builtin":
         inp = ""
@@ -341,6 +474,29 @@ def prepare_scenes(cfg, data_dir, cache, out_dir, merge=True):
         if any(x["name"] == s["name"] for x in scenes):
             continue
         scenes.append(s)
+    for name, views in cfg.get("nonconvex", []):
+        s = prepare_scene(name, views, data_dir, cache, merge)
+        if s is None:
+            skipped.append(name)
+            log("skip %s: %s not found in %s (set PT_DATA_DIR or --data)"
+                % (name, MADE[name]["file"], data_dir))
+            continue
+        s.update(series="nonconvex", group=True, size=cfg["nonconvex_size"])
+        scenes.append(s)
+    for name in cfg.get("scaling_nc", []):
+        s = prepare_scene(name, ["scaling"], data_dir, cache, merge)
+        if s is None:
+            skipped.append(name)
+            log("skip %s: %s not found in %s" % (name, MADE[name]["file"], data_dir))
+            continue
+        s.update(series="scaling-nc")
+        scenes.append(s)
     for s in scenes:
-        write_scene_files(s, out_dir, cfg["size"])
+        write_scene_files(s, out_dir, s.get("size", cfg["size"]))
+        if s.get("convexity"):
+            c = s["convexity"]
+            log("%s/%s: %d tetrahedra, %s (vtkPTMPVOSort: %d components, %d reflex boundary "
+                "edges)" % (s["name"], "+".join(s["views"]), s["tets"],
+                            "convex" if c["convex"] else "NOT convex", c["components"],
+                            c["reflex_edges"]))
     return scenes, skipped

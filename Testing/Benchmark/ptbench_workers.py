@@ -109,6 +109,8 @@ def run_worker(spec_path):
     emit = ResultLog(spec["result_path"])
     if spec.get("paired"):
         return run_paired(spec, emit, messages)
+    if spec.get("group"):
+        return run_group(spec, emit, messages)
     abort_at = os.environ.get("PTBENCH_TEST_ABORT", "")  # test hook: method[:view]
     mesh = read_vtu(spec["mesh_path"])
     emit(event="worker", smp_backend=backend, smp_threads=threads, pid=os.getpid())
@@ -363,3 +365,190 @@ def summarize_vtk_messages(text):
     first = keep[0] if keep else (lines[0] if lines else "")
     first = first.split("): ", 1)[-1] if "): " in first else first
     return ("VTK: " + first)[:200]
+
+
+def mapper_state(method, mapper, info):
+    """Our mapper's counters after a frame, into info (first frame)."""
+    info["triangles"] = mapper.GetNumberOfTrianglesDrawn()
+    info["cells_behind_eye"] = mapper.GetNumberOfCellsBehindEye()
+    if METHODS[method]["order"] in ("abuffer", "auto"):
+        info["abuffer_fragments"] = mapper.GetLastABufferFragments()
+    if METHODS[method]["order"] in ("mpvo", "auto") and hasattr(mapper, "GetMPVOSort"):
+        sort = mapper.GetMPVOSort()
+        if sort is not None and sort.GetNumberOfAdjacencyBuilds() > 0:
+            info["mesh_is_convex"] = bool(sort.GetMeshIsConvex())
+            info["cells_in_cycles"] = int(mapper.GetLastNumberOfCellsInCycles())
+
+
+def run_group(spec, emit, messages):
+    """Several methods on one window, frames interleaved on one orbit (ABBA generalized).
+
+    Every method is set up in turn (its volume added, the others hidden), its setup and first
+    frame timed and its first image grabbed; then each method renders one uncounted frame
+    at the scene camera (the A-buffer has grown, every shader is compiled). Each orbit step
+    turns the camera by 1 degree and renders every method at that camera, in the setup order
+    on even steps and in the reverse order on odd ones, so that every method sees the same
+    drift of the machine's load; VTK PT's frames at the same cameras give each of ours its
+    ratio. The hidden volumes' mappers must stay idle (vtkVolume visibility 0), checked on
+    every frame, and the first method's frames with the others hidden are timed against its
+    frames with them removed from the renderer (toggle_ratio, interleaved, 2 each).
+    The result (one "group" record) has an info per method as measure_method gives it
+    (first frame, frame times, stage timers, ordering used, image) and the frame times.
+    """
+    import numpy as np
+    from projectedtetra.images import grab_rgb
+    from projectedtetra.scene import camera_from_dict, property_from_tf
+    from vtkmodules.vtkRenderingCore import vtkVolume
+    mesh = read_vtu(spec["mesh_path"])
+    (view, v), = spec["views"].items()
+    window, renderer = open_window(spec["size"], v["tf"]["background"])
+    if spec.get("report_gl"):
+        caps = window.ReportCapabilities()
+        emit(event="gl", gl=[l.strip() for l in caps.splitlines() if l.strip().startswith(
+            ("OpenGL renderer string", "OpenGL version string"))])
+    camera = renderer.GetActiveCamera()
+    sides = []
+
+    def show(side):
+        for s in sides:
+            s["volume"].SetVisibility(1 if s is side else 0)
+
+    def frame(side):
+        """Renders side alone: (seconds, every hidden mapper idle); VTK's messages kept."""
+        show(side)
+        hidden = [(s["mapper"], s["mapper"].GetTimeToDraw()) for s in sides if s is not side]
+        mark = len(messages.GetOutput() or "")
+        t = time.perf_counter()
+        window.Render()
+        window.WaitForCompletion()
+        dt = time.perf_counter() - t
+        side["messages"] += (messages.GetOutput() or "")[mark:]
+        return dt, all(m.GetTimeToDraw() == before for m, before in hidden)
+
+    for position, method in enumerate(spec["group"], start=1):
+        emit(event="start", method=method, view=view, load1=os.getloadavg()[0])
+        ours = METHODS[method]["family"] == "ours"
+        info = dict(view=view, notes=[], position=position)
+        camera_from_dict(v["camera"], camera)
+        for s in sides:
+            s["volume"].SetVisibility(0)
+        mark = len(messages.GetOutput() or "")
+        t0 = time.perf_counter()
+        mapper = make_mapper(method, mesh, info)
+        volume = vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(property_from_tf(v["tf"]))
+        renderer.AddVolume(volume)
+        window.Render()
+        window.WaitForCompletion()
+        info["first_frame_s"] = time.perf_counter() - t0
+        image = grab_rgb(window)
+        side = dict(method=method, mapper=mapper, volume=volume, info=info, times=[], stages=[],
+                    used=set(), fallbacks=0, ours=ours,
+                    messages=(messages.GetOutput() or "")[mark:])
+        sides.append(side)
+        if ours:
+            info["first_stages"] = [mapper.GetLastSortTime(), mapper.GetLastDecomposeTime(),
+                                    mapper.GetLastDrawTime(), mapper.GetLastRenderTime()]
+            info["first_ordering_used"] = mapper.GetOrderingName(mapper.GetLastOrderingUsed())
+            mapper_state(method, mapper, info)
+            if METHODS[method]["order"] in ("abuffer", "auto") and mapper.GetLastFrameFellBack():
+                # The first frame outgrew the A-buffer's first allocation: the image compared
+                # is a frame at the same camera once it has grown.
+                frame(side)
+                if not mapper.GetLastFrameFellBack():
+                    image = grab_rgb(window)
+                    info["notes"].append("first frame drawn in cell order (A-buffer growing); "
+                                         "image from a later frame at the same camera")
+                else:
+                    info["notes"].append("A-buffer over budget at the scene camera: image in "
+                                         "cell order")
+        path = os.path.join(spec["image_dir"], "%s-%s-%s.npy" % (spec["scene"], method, view))
+        np.save(path, image)
+        info["image"] = path
+        emit(event="setup", method=method, view=view, first_frame_s=info["first_frame_s"])
+
+    idle = True
+    result = dict(view=view, one_window=True)
+    camera_from_dict(v["camera"], camera)
+    if len(sides) > 1:
+        a, others = sides[0], sides[1:]
+        frame(a)
+        hidden_t, removed_t = [], []
+        for k in range(spec.get("toggle_frames", 2)):
+            for state in (("hidden", "removed") if k % 2 == 0 else ("removed", "hidden")):
+                camera.Azimuth(1.0)
+                if state == "removed":
+                    for s in others:
+                        renderer.RemoveVolume(s["volume"])
+                dt, ok = frame(a)
+                (removed_t if state == "removed" else hidden_t).append(dt)
+                idle = idle and ok
+                if state == "removed":
+                    for s in others:
+                        renderer.AddVolume(s["volume"])
+        result["toggle_method"] = a["method"]
+        result["toggle_hidden_s"] = float(np.median(hidden_t))
+        result["toggle_removed_s"] = float(np.median(removed_t))
+        result["toggle_ratio"] = result["toggle_hidden_s"] / result["toggle_removed_s"]
+    camera_from_dict(v["camera"], camera)
+    for s in sides:  # warm: A-buffers grown, shaders compiled, orders built; not counted
+        _, ok = frame(s)
+        idle = idle and ok
+
+    def record(side):
+        m = side["mapper"]
+        if not side["ours"]:
+            return
+        side["stages"].append([m.GetLastSortTime(), m.GetLastDecomposeTime(), m.GetLastDrawTime(),
+                               m.GetLastRenderTime()])
+        side["used"].add(m.GetOrderingName(m.GetLastOrderingUsed()))
+        if METHODS[side["method"]]["order"] in ("abuffer", "auto"):
+            side["fallbacks"] += int(m.GetLastFrameFellBack())
+            side["info"]["abuffer_fragments"] = max(side["info"].get("abuffer_fragments", 0),
+                                                    m.GetLastABufferFragments())
+
+    frames = spec["frames"]
+    start = time.perf_counter()
+    for f in range(frames):
+        camera.Azimuth(1.0)
+        for side in (sides if f % 2 == 0 else sides[::-1]):
+            dt, ok = frame(side)
+            side["times"].append(dt)
+            record(side)
+            idle = idle and ok
+        if f + 1 >= spec["min_frames"] and time.perf_counter() - start > spec["max_orbit_s"] \
+                and f + 1 < frames:
+            for s in sides:
+                s["info"]["notes"].append("orbit cut at %d of %d frames (over %.0f s)"
+                                          % (f + 1, frames, spec["max_orbit_s"]))
+            break
+    infos = {}
+    for s in sides:
+        info = s["info"]
+        info["frame_times"] = s["times"]
+        if s["ours"]:
+            info["stages"] = s["stages"]
+            info["ordering_used"] = "+".join(sorted(s["used"]))
+            if METHODS[s["method"]]["order"] == "auto":
+                info["notes"].append("automatic ordering drew with " + info["ordering_used"])
+            if METHODS[s["method"]]["order"] in ("abuffer", "auto"):
+                info["abuffer_fallback_frames"] = s["fallbacks"]
+                if s["fallbacks"]:
+                    info["notes"].append("A-buffer over budget on %d of %d orbit frames (drawn "
+                                         "again in cell order)" % (s["fallbacks"], len(s["times"])))
+        text = s["messages"]
+        if "ERROR" in text:
+            info["status"] = "vtk-error"
+            info["notes"].append(summarize_vtk_messages(text))
+        else:
+            info["status"] = "ok"
+            if "Warning" in text:
+                info["notes"].append(summarize_vtk_messages(text))
+        info["worker"] = "group"
+        infos[s["method"]] = info
+    result["infos"] = infos
+    result["paired"] = {s["method"]: s["times"] for s in sides}
+    result["hidden_mapper_idle"] = idle
+    emit(event="group", **result)
+    return 0
