@@ -96,7 +96,7 @@ def chart_scaling(rows, methods, path, nc_methods=()):
     for m in methods:
         pts = sorted((r["tetrahedra"], r["median_s"], r["min_s"], r["max_s"])
                      for r in scal if r["method"] == m)
-        if not pts:
+        if len(pts) < 2:  # a method with the built-in scene's point only is no series
             continue
         n, t, lo, hi = map(np.array, zip(*pts))
         c, mk = STYLE[m]
@@ -111,7 +111,9 @@ def chart_scaling(rows, methods, path, nc_methods=()):
         if not pts:
             continue
         n, t, lo, hi = (np.array([p[k] for p in pts]) for k in range(4))
-        c, mk = STYLE[m]
+        # The method's family colour (the -auto ones are pale in STYLE), open markers.
+        c, mk = STYLE[{"classic-auto": "classic-centroid",
+                       "exact-auto": "exact-centroid"}.get(m, m)][0], STYLE[m][1]
         ax.errorbar(n, 1e3 * t, yerr=[1e3 * (t - lo), 1e3 * (hi - t)], color=c, marker=mk,
                     capsize=2, label="%s, non-convex" % m, lw=1.0, ls="--", ms=6, mfc="none",
                     mec=c, mew=1.0)
