@@ -13,3 +13,12 @@ set_tests_properties(BenchmarkSmoke PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
   LABELS "benchmark"
   TIMEOUT 300)
+
+# The recipes of the benchmark's non-convex meshes (ptbench_meshes: 1-to-8 midpoint
+# subdivision, threshold, convexity) on a small generated binary star: no data needed.
+add_test(NAME BenchmarkMeshes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTBenchMeshes.py")
+set_tests_properties(BenchmarkMeshes PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
+  LABELS "benchmark"
+  TIMEOUT 120)
