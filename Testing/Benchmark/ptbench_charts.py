@@ -62,8 +62,11 @@ def chart_pareto(rows, methods, path):
             xs, ys = zip(*front)
             ax.step(xs, ys, where="post", color="k", lw=0.9, alpha=0.6, zorder=2)
         ax.set_xscale("log")
-        tets = next(r["tetrahedra"] for r in rows if r["scene"] == s)
-        ax.set_title("%s / %s (%s tets)" % (s, v, human(tets)), fontsize=9)
+        first = next(r for r in rows if r["scene"] == s and r["view"] == v)
+        size = "" if first["width"] == rows[0]["width"] else ", %dx%d" % (first["width"],
+                                                                        first["height"])
+        ax.set_title("%s / %s (%s tets%s)" % (s, v, human(first["tetrahedra"]), size),
+                     fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
         ax.tick_params(labelsize=7)
         ax.set_xlabel("median ms / frame (log)", fontsize=8)
