@@ -10,6 +10,7 @@ set(classes
 set(sources
   ptCamera.cxx
   ptCoveringPolygon.cxx
+  ptPixelCentres.cxx
   ptRayIntegration.cxx
   ptReferenceRenderer.cxx
   ptTetraClassification.cxx
@@ -20,6 +21,7 @@ set(sources
 set(headers
   ptCamera.h
   ptCoveringPolygon.h
+  ptPixelCentres.h
   ptRayIntegration.h
   ptReferenceRenderer.h
   ptTetraClassification.h

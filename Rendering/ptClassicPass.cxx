@@ -3,6 +3,7 @@
 #include "ptABuffer.h"
 #include "ptFrameState.h"
 #include "ptMeshCache.h"
+#include "ptPixelCentres.h"
 #include "ptTetraClassification.h"
 #include "ptThickPoint.h"
 
@@ -95,14 +96,16 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   this->Vertices.resize(batch * VerticesPerTetrahedron * FloatsPerVertex);
   this->Indices.resize(batch * IndicesPerTetrahedron);
 
-  std::atomic<vtkIdType> triangles(0), behindEye(0), degenerate(0), transparent(0), outside(0);
+  std::atomic<vtkIdType> triangles(0), behindEye(0), degenerate(0), transparent(0), outside(0),
+    noPixel(0);
+  const int width = frame.Size[0], height = frame.Size[1];
   const IntegrationForm form = this->Form;
   const vtkIdType* order = frame.Order;
   const TransferFunction& tf = mesh.Transfer;
 
   vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
     vtkIdType localTriangles = 0, localBehind = 0, localDegenerate = 0, localTransparent = 0,
-              localOutside = 0;
+              localOutside = 0, localNoPixel = 0;
     double world[4][3], ndc[4][3], scalar[4];
     for (vtkIdType slot = begin; slot < end; ++slot)
     {
@@ -113,17 +116,21 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
       std::uint32_t* idx = &this->Indices[local * IndicesPerTetrahedron];
       const std::uint32_t base = static_cast<std::uint32_t>(local * VerticesPerTetrahedron);
 
-      bool inFront = true;
+      bool inFront = true, beforeNear = true;
+      double pixels[4][2];
       for (int v = 0; v < 4; ++v)
       {
         const vtkIdType p = pts[v];
         inFront = inFront && this->InFront[p];
+        beforeNear = beforeNear && this->NDC[3 * p + 2] >= -1.0;
         for (int k = 0; k < 3; ++k)
         {
           world[v][k] = mesh.World[3 * p + k];
           ndc[v][k] = this->NDC[3 * p + k];
         }
         scalar[v] = mesh.Scalars[p];
+        pixels[v][0] = 0.5 * (ndc[v][0] + 1.0) * width;
+        pixels[v][1] = 0.5 * (ndc[v][1] + 1.0) * height;
       }
 
       ProjectedTetrahedron projected;
@@ -140,6 +147,12 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
       else if (!inFront)
       {
         ++localBehind;
+      }
+      else if (beforeNear && !BoxCoversPixelCentre(pixels, 4, width, height))
+      {
+        // Its triangles lie within its projected hull, which lights no
+        // pixel (a cell across the near plane is clipped, not culled).
+        ++localNoPixel;
       }
       else
       {
@@ -221,6 +234,7 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
     degenerate += localDegenerate;
     transparent += localTransparent;
     outside += localOutside;
+    noPixel += localNoPixel;
   });
 
   // Keep only the triangles that exist, in order: empty slots cost the
@@ -247,6 +261,7 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   counts.BehindEye += behindEye;
   counts.Degenerate += degenerate;
   counts.Transparent += transparent;
+  counts.NoPixelCentre += noPixel;
   return !this->Indices.empty();
 }
 

@@ -4,6 +4,7 @@
 #include "ptCoveringPolygon.h"
 #include "ptFrameState.h"
 #include "ptMeshCache.h"
+#include "ptPixelCentres.h"
 #include "ptTetraClassification.h"
 #include "ptTetraGeometry.h"
 
@@ -117,7 +118,8 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     DRAWN = 0,
     TRANSPARENT_CELL,
     OUTSIDE_VIEW,
-    FLAT_CELL
+    FLAT_CELL,
+    NO_PIXEL_CENTRE
   };
   auto cellPrimitives = [&](vtkIdType slot, float* out, int& skip) -> int {
     const vtkIdType cell = frame.Order[slot];
@@ -132,6 +134,24 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     {
       skip = OUTSIDE_VIEW;
       return 0;
+    }
+    const bool coverable = this->Coverable[pts[0]] && this->Coverable[pts[1]] &&
+      this->Coverable[pts[2]] && this->Coverable[pts[3]];
+    double pixels[4][2];
+    if (coverable)
+    {
+      for (int v = 0; v < 4; ++v)
+      {
+        pixels[v][0] = this->Pixel[2 * pts[v]];
+        pixels[v][1] = this->Pixel[2 * pts[v] + 1];
+      }
+      // In front of the near plane: a fragment's ray meets the cell only
+      // where its pixel centre lies in the cell's projection.
+      if (!BoxCoversPixelCentre(pixels, 4, width, height))
+      {
+        skip = NO_PIXEL_CENTRE;
+        return 0;
+      }
     }
     double world[4][3];
     for (int v = 0; v < 4; ++v)
@@ -160,15 +180,9 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
         std::memcpy(o + 4, &cellIndex, sizeof(cellIndex));
       }
     };
-    if (this->Coverable[pts[0]] && this->Coverable[pts[1]] && this->Coverable[pts[2]] &&
-      this->Coverable[pts[3]])
+    if (coverable)
     {
-      double pixels[4][2], polygon[4][2];
-      for (int v = 0; v < 4; ++v)
-      {
-        pixels[v][0] = this->Pixel[2 * pts[v]];
-        pixels[v][1] = this->Pixel[2 * pts[v] + 1];
-      }
+      double polygon[4][2];
       const int n = CoveringPolygon(pixels, CoverageMargin, polygon);
       if (out)
       {
@@ -202,9 +216,9 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
   // Offsets are local to the batch: slot first + i at Offsets[i].
   const vtkIdType batch = last - first;
   this->Offsets.resize(static_cast<std::size_t>(batch) + 1);
-  std::atomic<vtkIdType> degenerate(0), transparent(0), outside(0);
+  std::atomic<vtkIdType> degenerate(0), transparent(0), outside(0), noPixel(0);
   vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType counts[4] = { 0, 0, 0, 0 };
+    vtkIdType counts[5] = { 0, 0, 0, 0, 0 };
     for (vtkIdType slot = begin; slot < end; ++slot)
     {
       int skip;
@@ -215,6 +229,7 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     transparent += counts[TRANSPARENT_CELL];
     outside += counts[OUTSIDE_VIEW];
     degenerate += counts[FLAT_CELL];
+    noPixel += counts[NO_PIXEL_CENTRE];
   });
   this->Offsets[0] = 0;
   for (vtkIdType i = 0; i < batch; ++i)
@@ -239,6 +254,7 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
   counts.Degenerate += degenerate;
   counts.Transparent += transparent;
   counts.OutsideView += outside;
+  counts.NoPixelCentre += noPixel;
   return !this->Vertices.empty();
 }
 

@@ -31,6 +31,9 @@ struct CellCounts
   vtkIdType Transparent = 0;
   vtkIdType OutsideView = 0;
   vtkIdType Degenerate = 0;
+  /// In front of the near plane, but their projected bounding box holds no
+  /// pixel centre (ptPixelCentres.h): they cannot change the image.
+  vtkIdType NoPixelCentre = 0;
 };
 
 struct FrameState

@@ -795,6 +795,7 @@ void vtkPTVolumeMapper::SetCellCounts(const pt::CellCounts& counts)
   this->NumberOfTransparentCells = counts.Transparent;
   this->NumberOfCellsOutsideView = counts.OutsideView;
   this->NumberOfDegenerateCells = counts.Degenerate;
+  this->NumberOfCellsCoveringNoPixel = counts.NoPixelCentre;
 }
 
 vtkImageData* vtkPTVolumeMapper::GetLastVolumeImage()
@@ -853,5 +854,5 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << ", degenerate " << this->NumberOfDegenerateCells << ", non-finite "
      << this->NumberOfNonFiniteCells << ", transparent "
      << this->NumberOfTransparentCells << ", outside the view " << this->NumberOfCellsOutsideView
-     << "\n";
+     << ", covering no pixel centre " << this->NumberOfCellsCoveringNoPixel << "\n";
 }

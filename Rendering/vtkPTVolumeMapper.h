@@ -333,6 +333,11 @@ public:
    * GetNumberOfTetrahedra. The reference renderer drops the same cells.
    */
   vtkIdType GetNumberOfNonFiniteCells() const { return this->NumberOfNonFiniteCells; }
+  /**
+   * Tetrahedra in front of the near plane whose projected bounding box holds
+   * no pixel centre: no pixel can light, so they are not drawn (both methods).
+   */
+  vtkIdType GetNumberOfCellsCoveringNoPixel() const { return this->NumberOfCellsCoveringNoPixel; }
   ///@}
 
   /**
@@ -407,6 +412,7 @@ protected:
   vtkIdType NumberOfCellsOutsideView = 0;
   vtkIdType NumberOfDegenerateCells = 0;
   vtkIdType NumberOfNonFiniteCells = 0;
+  vtkIdType NumberOfCellsCoveringNoPixel = 0;
   bool LastRenderAborted = false;
 
   // The stages of Render, in order; the passes they use are internal

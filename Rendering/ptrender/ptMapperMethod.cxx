@@ -198,7 +198,8 @@ std::string MapperMethod::FramesLine(int frames) const
     { "outside_view", mapper->GetNumberOfCellsOutsideView() },
     { "behind_eye", mapper->GetNumberOfCellsBehindEye() },
     { "degenerate", mapper->GetNumberOfDegenerateCells() },
-    { "non_finite", mapper->GetNumberOfNonFiniteCells() } };
+    { "non_finite", mapper->GetNumberOfNonFiniteCells() },
+    { "no_pixel_centre", mapper->GetNumberOfCellsCoveringNoPixel() } };
   line["cells_in_cycles"] = mapper->GetLastNumberOfCellsInCycles();
   line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
