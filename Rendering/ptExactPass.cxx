@@ -110,9 +110,8 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
   const double* eye = frame.View.GetEye();
   const int width = frame.Size[0], height = frame.Size[1];
 
-  // The primitives of the cell in slot `slot`: the number of vertices, and
-  // the vertices themselves when out is given. Counted once, then written
-  // at each slot's offset, so that the output stays in visibility order.
+  // The primitives of the cell in slot `slot` into out (room for 12
+  // vertices): the number of vertices written, and why none were.
   enum Skip : int
   {
     DRAWN = 0,
@@ -170,31 +169,25 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     // neighbour.
     const std::int32_t cellIndex = static_cast<std::int32_t>(cell);
     auto emit = [&](int n, const double* clip) {
-      if (out)
+      float* o = out + ExactVertexFloats * n;
+      for (int k = 0; k < 4; ++k)
       {
-        float* o = out + ExactVertexFloats * n;
-        for (int k = 0; k < 4; ++k)
-        {
-          o[k] = static_cast<float>(clip[k]);
-        }
-        std::memcpy(o + 4, &cellIndex, sizeof(cellIndex));
+        o[k] = static_cast<float>(clip[k]);
       }
+      std::memcpy(o + 4, &cellIndex, sizeof(cellIndex));
     };
     if (coverable)
     {
       double polygon[4][2];
       const int n = CoveringPolygon(pixels, CoverageMargin, polygon);
-      if (out)
+      static const int fan[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
+      for (int t = 0; t < n - 2; ++t)
       {
-        static const int fan[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
-        for (int t = 0; t < n - 2; ++t)
+        for (int k = 0; k < 3; ++k)
         {
-          for (int k = 0; k < 3; ++k)
-          {
-            const double* q = polygon[fan[t][k]];
-            const double clip[4] = { 2.0 * q[0] / width - 1.0, 2.0 * q[1] / height - 1.0, 0.0, 1.0 };
-            emit(3 * t + k, clip);
-          }
+          const double* q = polygon[fan[t][k]];
+          const double clip[4] = { 2.0 * q[0] / width - 1.0, 2.0 * q[1] / height - 1.0, 0.0, 1.0 };
+          emit(3 * t + k, clip);
         }
       }
       return 3 * (n - 2);
@@ -213,42 +206,62 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     return count;
   };
 
-  // Offsets are local to the batch: slot first + i at Offsets[i].
+  // One pass over the cells: the batch's slots in chunks, each chunk's
+  // primitives appended to its own buffer (in parallel), the buffers then
+  // concatenated in chunk order, so that the output stays in visibility
+  // order. Reading a cell's points in visibility order is a random access:
+  // the cells a few slots ahead are prefetched.
   const vtkIdType batch = last - first;
-  this->Offsets.resize(static_cast<std::size_t>(batch) + 1);
+  constexpr vtkIdType CellsPerChunk = 4096;
+  constexpr vtkIdType PrefetchAhead = 16;
+  const vtkIdType numChunks = (batch + CellsPerChunk - 1) / CellsPerChunk;
+  if (static_cast<vtkIdType>(this->ChunkVertices.size()) < numChunks)
+  {
+    this->ChunkVertices.resize(static_cast<std::size_t>(numChunks));
+  }
   std::atomic<vtkIdType> degenerate(0), transparent(0), outside(0), noPixel(0);
-  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType chunkBegin, vtkIdType chunkEnd) {
     vtkIdType counts[5] = { 0, 0, 0, 0, 0 };
-    for (vtkIdType slot = begin; slot < end; ++slot)
+    float cellVertices[12 * ExactVertexFloats];
+    for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
     {
-      int skip;
-      this->Offsets[slot - first + 1] =
-        static_cast<std::size_t>(cellPrimitives(slot, nullptr, skip));
-      ++counts[skip];
+      std::vector<float>& out = this->ChunkVertices[static_cast<std::size_t>(chunk)];
+      out.clear();
+      const vtkIdType begin = first + chunk * CellsPerChunk;
+      const vtkIdType end = std::min(last, begin + CellsPerChunk);
+      for (vtkIdType slot = begin; slot < end; ++slot)
+      {
+#if defined(__GNUC__)
+        if (slot + PrefetchAhead < end)
+        {
+          __builtin_prefetch(&mesh.TetPoints[4 * frame.Order[slot + PrefetchAhead]]);
+        }
+#endif
+        int skip;
+        const int n = cellPrimitives(slot, cellVertices, skip);
+        out.insert(out.end(), cellVertices, cellVertices + ExactVertexFloats * n);
+        ++counts[skip];
+      }
     }
     transparent += counts[TRANSPARENT_CELL];
     outside += counts[OUTSIDE_VIEW];
     degenerate += counts[FLAT_CELL];
     noPixel += counts[NO_PIXEL_CENTRE];
   });
-  this->Offsets[0] = 0;
-  for (vtkIdType i = 0; i < batch; ++i)
+  std::vector<std::size_t> chunkOffsets(static_cast<std::size_t>(numChunks) + 1, 0);
+  for (vtkIdType c = 0; c < numChunks; ++c)
   {
-    this->Offsets[i + 1] += this->Offsets[i];
+    chunkOffsets[c + 1] = chunkOffsets[c] + this->ChunkVertices[c].size();
   }
-  const std::size_t vertices = this->Offsets[batch];
-  this->Vertices.resize(ExactVertexFloats * vertices);
-  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType slot = begin; slot < end; ++slot)
+  this->Vertices.resize(chunkOffsets[numChunks]);
+  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType chunkBegin, vtkIdType chunkEnd) {
+    for (vtkIdType c = chunkBegin; c < chunkEnd; ++c)
     {
-      const std::size_t offset = this->Offsets[slot - first];
-      if (this->Offsets[slot - first + 1] > offset)
-      {
-        int skip;
-        cellPrimitives(slot, &this->Vertices[ExactVertexFloats * offset], skip);
-      }
+      const std::vector<float>& chunk = this->ChunkVertices[c];
+      std::copy(chunk.begin(), chunk.end(), this->Vertices.begin() + chunkOffsets[c]);
     }
   });
+  const std::size_t vertices = this->Vertices.size() / ExactVertexFloats;
   CellCounts& counts = frame.Counts;
   counts.TrianglesDrawn += static_cast<vtkIdType>(vertices / 3);
   counts.Degenerate += degenerate;

@@ -77,8 +77,9 @@ private:
   std::vector<double> Pixel;               // window position
   std::vector<unsigned char> Coverable;    // usable in a covering polygon
   std::vector<unsigned char> Outcode;      // frustum planes it lies outside of
-  // Per batch.
-  std::vector<std::size_t> Offsets;        // per slot: first vertex
+  // Per batch: each chunk of the batch's slots made into its own buffer
+  // in parallel, then concatenated in order into Vertices.
+  std::vector<std::vector<float>> ChunkVertices;
   std::vector<float> Vertices;             // clip position and cell (exact below 2^24)
 
   vtkTextureObject* SceneDepth = nullptr; // between Begin and End
