@@ -109,6 +109,14 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
     double world[4][3], ndc[4][3], scalar[4];
     for (vtkIdType slot = begin; slot < end; ++slot)
     {
+#if defined(__GNUC__)
+      // The cells come in visibility order, their points at random in
+      // memory: fetch those of a cell a few slots ahead.
+      if (slot + 16 < end)
+      {
+        __builtin_prefetch(&mesh.TetPoints[4 * order[slot + 16]]);
+      }
+#endif
       const vtkIdType cell = order[slot];
       const vtkIdType* pts = &mesh.TetPoints[4 * cell];
       const std::size_t local = static_cast<std::size_t>(slot - first);
