@@ -57,22 +57,26 @@ int CoveringPolygon(const double points[4][2], double margin, double out[4][2], 
   {
     area += Cross(hull[0], hull[i], hull[(i + 1) % n]);
   }
-  double extent = 0.0;
-  int a = 0, b = 0; // the farthest pair
+  // The farthest pair, by squared distance: std::hypot, exact to the last
+  // bit, cost 6% of the exact method's frame (perf, fertility at 512x512),
+  // and these are pixel coordinates far from overflow.
+  double extent2 = 0.0;
+  int a = 0, b = 0;
   for (int i = 0; i < 4; ++i)
   {
     for (int j = i + 1; j < 4; ++j)
     {
-      const double d =
-        std::hypot(points[j][0] - points[i][0], points[j][1] - points[i][1]);
-      if (d > extent)
+      const double dx = points[j][0] - points[i][0], dy = points[j][1] - points[i][1];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 > extent2)
       {
-        extent = d;
+        extent2 = d2;
         a = i;
         b = j;
       }
     }
   }
+  const double extent = std::sqrt(extent2);
   // No area to speak of: the hull is a segment (or a point); grow its rectangle.
   if (n < 3 || area <= 1e-12 * extent * extent || area <= 1e-24)
   {
@@ -111,7 +115,7 @@ int CoveringPolygon(const double points[4][2], double margin, double out[4][2], 
   {
     const double* p = hull[i];
     const double* q = hull[(i + 1) % n];
-    const double len = std::hypot(q[0] - p[0], q[1] - p[1]);
+    const double len = std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]));
     normal[i][0] = (q[1] - p[1]) / len;
     normal[i][1] = -(q[0] - p[0]) / len;
   }
@@ -124,7 +128,7 @@ int CoveringPolygon(const double points[4][2], double margin, double out[4][2], 
     const double* n1 = normal[i];
     const double c = n0[0] * n1[0] + n0[1] * n1[1];
     double m[2] = { n0[0] + n1[0], n0[1] + n1[1] };
-    const double len = std::hypot(m[0], m[1]);
+    const double len = std::sqrt(m[0] * m[0] + m[1] * m[1]);
     if (len <= 0.0)
     {
       out[i][0] = hull[i][0];
