@@ -103,7 +103,7 @@ void ExactPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
 
 //------------------------------------------------------------------------------
 // The exact method's primitives for the cells in slots [first, last) of the
-// visibility order (see ProjectPoints), into Vertices; adds to
+// visibility order (see ProjectPoints), into ChunkVertices; adds to
 // the frame's counters.
 bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last)
 {
@@ -207,9 +207,9 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
   };
 
   // One pass over the cells: the batch's slots in chunks, each chunk's
-  // primitives appended to its own buffer (in parallel), the buffers then
-  // concatenated in chunk order, so that the output stays in visibility
-  // order. Reading a cell's points in visibility order is a random access:
+  // primitives appended to its own buffer (in parallel), the buffers
+  // concatenated in chunk order as DrawBatch uploads them, so that the
+  // output stays in visibility order. Reading a cell's points in visibility order is a random access:
   // the cells a few slots ahead are prefetched.
   const vtkIdType batch = last - first;
   constexpr vtkIdType CellsPerChunk = 4096;
@@ -248,27 +248,21 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     degenerate += counts[FLAT_CELL];
     noPixel += counts[NO_PIXEL_CENTRE];
   });
-  std::vector<std::size_t> chunkOffsets(static_cast<std::size_t>(numChunks) + 1, 0);
-  for (vtkIdType c = 0; c < numChunks; ++c)
+  this->BatchChunks = static_cast<std::size_t>(numChunks);
+  std::size_t floats = 0;
+  for (std::size_t c = 0; c < this->BatchChunks; ++c)
   {
-    chunkOffsets[c + 1] = chunkOffsets[c] + this->ChunkVertices[c].size();
+    floats += this->ChunkVertices[c].size();
   }
-  this->Vertices.resize(chunkOffsets[numChunks]);
-  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType chunkBegin, vtkIdType chunkEnd) {
-    for (vtkIdType c = chunkBegin; c < chunkEnd; ++c)
-    {
-      const std::vector<float>& chunk = this->ChunkVertices[c];
-      std::copy(chunk.begin(), chunk.end(), this->Vertices.begin() + chunkOffsets[c]);
-    }
-  });
-  const std::size_t vertices = this->Vertices.size() / ExactVertexFloats;
+  this->BatchVertices = floats / ExactVertexFloats;
+  const std::size_t vertices = this->BatchVertices;
   CellCounts& counts = frame.Counts;
   counts.TrianglesDrawn += static_cast<vtkIdType>(vertices / 3);
   counts.Degenerate += degenerate;
   counts.Transparent += transparent;
   counts.OutsideView += outside;
   counts.NoPixelCentre += noPixel;
-  return !this->Vertices.empty();
+  return vertices > 0;
 }
 
 //------------------------------------------------------------------------------
@@ -683,7 +677,25 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
 
 void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
 {
-  this->VertexBuffer->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  // The chunks' vertices, concatenated in order by the upload itself: the
+  // buffer is allocated, then filled a chunk at a time.
+  const std::size_t floatBytes = sizeof(float);
+  this->VertexBuffer->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+  this->VertexBuffer->Bind();
+  glBufferData(GL_ARRAY_BUFFER,
+    static_cast<GLsizeiptr>(ExactVertexFloats * this->BatchVertices * floatBytes), nullptr,
+    GL_STREAM_DRAW);
+  std::size_t offset = 0;
+  for (std::size_t c = 0; c < this->BatchChunks; ++c)
+  {
+    const std::vector<float>& chunk = this->ChunkVertices[c];
+    if (!chunk.empty())
+    {
+      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset * floatBytes),
+        static_cast<GLsizeiptr>(chunk.size() * floatBytes), chunk.data());
+      offset += chunk.size();
+    }
+  }
   this->VAO->Bind();
   if (this->AttributesBoundFor != program)
   {
@@ -705,7 +717,7 @@ void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
     }
     this->AttributesBoundFor = program;
   }
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Vertices.size() / ExactVertexFloats));
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->BatchVertices));
   this->VAO->Release();
 }
 

@@ -77,10 +77,12 @@ private:
   std::vector<double> Pixel;               // window position
   std::vector<unsigned char> Coverable;    // usable in a covering polygon
   std::vector<unsigned char> Outcode;      // frustum planes it lies outside of
-  // Per batch: each chunk of the batch's slots made into its own buffer
-  // in parallel, then concatenated in order into Vertices.
+  // Per batch: each chunk of the batch's slots made into its own buffer in
+  // parallel (clip position and cell per vertex), the chunks concatenated
+  // in order as DrawBatch uploads them.
   std::vector<std::vector<float>> ChunkVertices;
-  std::vector<float> Vertices;             // clip position and cell (exact below 2^24)
+  std::size_t BatchChunks = 0;   // of the last batch
+  std::size_t BatchVertices = 0; // of the last batch, over its chunks
 
   vtkTextureObject* SceneDepth = nullptr; // between Begin and End
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
