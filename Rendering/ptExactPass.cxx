@@ -4,6 +4,7 @@
 #include "ptCoveringPolygon.h"
 #include "ptFrameState.h"
 #include "ptMeshCache.h"
+#include "ptPixelCentres.h"
 #include "ptTetraClassification.h"
 #include "ptTetraGeometry.h"
 
@@ -102,22 +103,22 @@ void ExactPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
 
 //------------------------------------------------------------------------------
 // The exact method's primitives for the cells in slots [first, last) of the
-// visibility order (see ProjectPoints), into Vertices; adds to
+// visibility order (see ProjectPoints), into ChunkVertices; adds to
 // the frame's counters.
 bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last)
 {
   const double* eye = frame.View.GetEye();
   const int width = frame.Size[0], height = frame.Size[1];
 
-  // The primitives of the cell in slot `slot`: the number of vertices, and
-  // the vertices themselves when out is given. Counted once, then written
-  // at each slot's offset, so that the output stays in visibility order.
+  // The primitives of the cell in slot `slot` into out (room for 12
+  // vertices): the number of vertices written, and why none were.
   enum Skip : int
   {
     DRAWN = 0,
     TRANSPARENT_CELL,
     OUTSIDE_VIEW,
-    FLAT_CELL
+    FLAT_CELL,
+    NO_PIXEL_CENTRE
   };
   auto cellPrimitives = [&](vtkIdType slot, float* out, int& skip) -> int {
     const vtkIdType cell = frame.Order[slot];
@@ -132,6 +133,24 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     {
       skip = OUTSIDE_VIEW;
       return 0;
+    }
+    const bool coverable = this->Coverable[pts[0]] && this->Coverable[pts[1]] &&
+      this->Coverable[pts[2]] && this->Coverable[pts[3]];
+    double pixels[4][2];
+    if (coverable)
+    {
+      for (int v = 0; v < 4; ++v)
+      {
+        pixels[v][0] = this->Pixel[2 * pts[v]];
+        pixels[v][1] = this->Pixel[2 * pts[v] + 1];
+      }
+      // In front of the near plane: a fragment's ray meets the cell only
+      // where its pixel centre lies in the cell's projection.
+      if (!BoxCoversPixelCentre(pixels, 4, width, height))
+      {
+        skip = NO_PIXEL_CENTRE;
+        return 0;
+      }
     }
     double world[4][3];
     for (int v = 0; v < 4; ++v)
@@ -150,37 +169,25 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     // neighbour.
     const std::int32_t cellIndex = static_cast<std::int32_t>(cell);
     auto emit = [&](int n, const double* clip) {
-      if (out)
+      float* o = out + ExactVertexFloats * n;
+      for (int k = 0; k < 4; ++k)
       {
-        float* o = out + ExactVertexFloats * n;
-        for (int k = 0; k < 4; ++k)
-        {
-          o[k] = static_cast<float>(clip[k]);
-        }
-        std::memcpy(o + 4, &cellIndex, sizeof(cellIndex));
+        o[k] = static_cast<float>(clip[k]);
       }
+      std::memcpy(o + 4, &cellIndex, sizeof(cellIndex));
     };
-    if (this->Coverable[pts[0]] && this->Coverable[pts[1]] && this->Coverable[pts[2]] &&
-      this->Coverable[pts[3]])
+    if (coverable)
     {
-      double pixels[4][2], polygon[4][2];
-      for (int v = 0; v < 4; ++v)
-      {
-        pixels[v][0] = this->Pixel[2 * pts[v]];
-        pixels[v][1] = this->Pixel[2 * pts[v] + 1];
-      }
+      double polygon[4][2];
       const int n = CoveringPolygon(pixels, CoverageMargin, polygon);
-      if (out)
+      static const int fan[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
+      for (int t = 0; t < n - 2; ++t)
       {
-        static const int fan[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
-        for (int t = 0; t < n - 2; ++t)
+        for (int k = 0; k < 3; ++k)
         {
-          for (int k = 0; k < 3; ++k)
-          {
-            const double* q = polygon[fan[t][k]];
-            const double clip[4] = { 2.0 * q[0] / width - 1.0, 2.0 * q[1] / height - 1.0, 0.0, 1.0 };
-            emit(3 * t + k, clip);
-          }
+          const double* q = polygon[fan[t][k]];
+          const double clip[4] = { 2.0 * q[0] / width - 1.0, 2.0 * q[1] / height - 1.0, 0.0, 1.0 };
+          emit(3 * t + k, clip);
         }
       }
       return 3 * (n - 2);
@@ -199,47 +206,63 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     return count;
   };
 
-  // Offsets are local to the batch: slot first + i at Offsets[i].
+  // One pass over the cells: the batch's slots in chunks, each chunk's
+  // primitives appended to its own buffer (in parallel), the buffers
+  // concatenated in chunk order as DrawBatch uploads them, so that the
+  // output stays in visibility order. Reading a cell's points in visibility order is a random access:
+  // the cells a few slots ahead are prefetched.
   const vtkIdType batch = last - first;
-  this->Offsets.resize(static_cast<std::size_t>(batch) + 1);
-  std::atomic<vtkIdType> degenerate(0), transparent(0), outside(0);
-  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType counts[4] = { 0, 0, 0, 0 };
-    for (vtkIdType slot = begin; slot < end; ++slot)
+  constexpr vtkIdType CellsPerChunk = 4096;
+  constexpr vtkIdType PrefetchAhead = 16;
+  const vtkIdType numChunks = (batch + CellsPerChunk - 1) / CellsPerChunk;
+  if (static_cast<vtkIdType>(this->ChunkVertices.size()) < numChunks)
+  {
+    this->ChunkVertices.resize(static_cast<std::size_t>(numChunks));
+  }
+  std::atomic<vtkIdType> degenerate(0), transparent(0), outside(0), noPixel(0);
+  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType chunkBegin, vtkIdType chunkEnd) {
+    vtkIdType counts[5] = { 0, 0, 0, 0, 0 };
+    float cellVertices[12 * ExactVertexFloats];
+    for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
     {
-      int skip;
-      this->Offsets[slot - first + 1] =
-        static_cast<std::size_t>(cellPrimitives(slot, nullptr, skip));
-      ++counts[skip];
+      std::vector<float>& out = this->ChunkVertices[static_cast<std::size_t>(chunk)];
+      out.clear();
+      const vtkIdType begin = first + chunk * CellsPerChunk;
+      const vtkIdType end = std::min(last, begin + CellsPerChunk);
+      for (vtkIdType slot = begin; slot < end; ++slot)
+      {
+#if defined(__GNUC__)
+        if (slot + PrefetchAhead < end)
+        {
+          __builtin_prefetch(&mesh.TetPoints[4 * frame.Order[slot + PrefetchAhead]]);
+        }
+#endif
+        int skip;
+        const int n = cellPrimitives(slot, cellVertices, skip);
+        out.insert(out.end(), cellVertices, cellVertices + ExactVertexFloats * n);
+        ++counts[skip];
+      }
     }
     transparent += counts[TRANSPARENT_CELL];
     outside += counts[OUTSIDE_VIEW];
     degenerate += counts[FLAT_CELL];
+    noPixel += counts[NO_PIXEL_CENTRE];
   });
-  this->Offsets[0] = 0;
-  for (vtkIdType i = 0; i < batch; ++i)
+  this->BatchChunks = static_cast<std::size_t>(numChunks);
+  std::size_t floats = 0;
+  for (std::size_t c = 0; c < this->BatchChunks; ++c)
   {
-    this->Offsets[i + 1] += this->Offsets[i];
+    floats += this->ChunkVertices[c].size();
   }
-  const std::size_t vertices = this->Offsets[batch];
-  this->Vertices.resize(ExactVertexFloats * vertices);
-  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType slot = begin; slot < end; ++slot)
-    {
-      const std::size_t offset = this->Offsets[slot - first];
-      if (this->Offsets[slot - first + 1] > offset)
-      {
-        int skip;
-        cellPrimitives(slot, &this->Vertices[ExactVertexFloats * offset], skip);
-      }
-    }
-  });
+  this->BatchVertices = floats / ExactVertexFloats;
+  const std::size_t vertices = this->BatchVertices;
   CellCounts& counts = frame.Counts;
   counts.TrianglesDrawn += static_cast<vtkIdType>(vertices / 3);
   counts.Degenerate += degenerate;
   counts.Transparent += transparent;
   counts.OutsideView += outside;
-  return !this->Vertices.empty();
+  counts.NoPixelCentre += noPixel;
+  return vertices > 0;
 }
 
 //------------------------------------------------------------------------------
@@ -654,7 +677,25 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
 
 void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
 {
-  this->VertexBuffer->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  // The chunks' vertices, concatenated in order by the upload itself: the
+  // buffer is allocated, then filled a chunk at a time.
+  const std::size_t floatBytes = sizeof(float);
+  this->VertexBuffer->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+  this->VertexBuffer->Bind();
+  glBufferData(GL_ARRAY_BUFFER,
+    static_cast<GLsizeiptr>(ExactVertexFloats * this->BatchVertices * floatBytes), nullptr,
+    GL_STREAM_DRAW);
+  std::size_t offset = 0;
+  for (std::size_t c = 0; c < this->BatchChunks; ++c)
+  {
+    const std::vector<float>& chunk = this->ChunkVertices[c];
+    if (!chunk.empty())
+    {
+      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset * floatBytes),
+        static_cast<GLsizeiptr>(chunk.size() * floatBytes), chunk.data());
+      offset += chunk.size();
+    }
+  }
   this->VAO->Bind();
   if (this->AttributesBoundFor != program)
   {
@@ -676,7 +717,7 @@ void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
     }
     this->AttributesBoundFor = program;
   }
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Vertices.size() / ExactVertexFloats));
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->BatchVertices));
   this->VAO->Release();
 }
 
