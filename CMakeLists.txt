@@ -16,6 +16,17 @@ cmake_dependent_option(PT_BUILD_BENCHMARK
   "Build the benchmarks (Testing/Benchmark, OrderingBenchmark) with the tests" ON
   "BUILD_TESTING" OFF)
 
+# Sanitizers for the project's own code (README.md, "Limits and bad input"):
+# e.g. -DPT_SANITIZE=address,undefined. The test SanitizedBuild builds a tree
+# this way and runs the unit, filter, reference and command-line tests in it.
+set(PT_SANITIZE "" CACHE STRING
+  "Comma-separated -fsanitize= list for the project's code (empty: none)")
+if (PT_SANITIZE)
+  add_compile_options("-fsanitize=${PT_SANITIZE}" -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options("-fsanitize=${PT_SANITIZE}")
+endif ()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(BUILD_SHARED_LIBS ON)

@@ -40,6 +40,9 @@ endfunction ()
 # PT_BUILD_BENCHMARK); Accuracy and Ordering leave out their cases that
 # need ptrender or are benchmarks.
 set(pt_test_areas Setup Algorithms Filters Ordering Rendering Reference Accuracy Python Install)
+if (NOT PT_SANITIZE)
+  list(APPEND pt_test_areas Sanitizer) # a sanitized tree does not build another
+endif ()
 if (PT_BUILD_PLUGIN)
   list(APPEND pt_test_areas ParaView)
 endif ()
