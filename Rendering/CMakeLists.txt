@@ -36,6 +36,8 @@ set(private_sources
   ptClassicPass.cxx
   ptExactPass.cxx
   ptFrameState.cxx
+  ptIntensityPass.cxx
+  ptIntensityResolve.cxx
   ptMeshCache.cxx
   ptRenderTarget.cxx)
 set(private_headers
@@ -44,6 +46,8 @@ set(private_headers
   ptClassicPass.h
   ptExactPass.h
   ptFrameState.h
+  ptIntensityPass.h
+  ptIntensityResolve.h
   ptMeshCache.h
   ptRenderTarget.h)
 
@@ -57,7 +61,10 @@ set(shader_files
   glsl/ptABufferDec.glsl
   glsl/ptABufferFS.glsl
   glsl/ptABufferResolveCS.glsl
-  glsl/ptFullScreenVS.glsl)
+  glsl/ptFullScreenVS.glsl
+  glsl/ptCellRayFS.glsl
+  glsl/ptIntensityFS.glsl
+  glsl/ptIntensityResolveFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

@@ -21,6 +21,7 @@
 #include "vtk_glew.h"
 
 // Shaders, embedded at build time from glsl/.
+#include "ptCellRayFS.h"
 #include "ptExactFS.h"
 #include "ptExactVS.h"
 
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 namespace pt
 {
@@ -283,8 +285,10 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   {
     this->UploadTransferFunction(renWin, mesh);
   }
+  std::string fragment = this->FragmentShader ? this->FragmentShader : ptExactFS;
+  vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec", ptCellRayFS);
   vtkShaderProgram* program =
-    ABuffer::ReadyProgram(renWin, ptExactVS, ptExactFS, abuffer != nullptr);
+    ABuffer::ReadyProgram(renWin, ptExactVS, fragment.c_str(), abuffer != nullptr);
   if (!program)
   {
     vtkErrorWithObjectMacro(owner, "Could not compile the exact method's shaders.");

@@ -37,6 +37,18 @@ public:
   /// The opacity model the shader integrates with: tau = a / d (true) or VTK's.
   void SetLinearTau(bool linearTau) { this->LinearTau = linearTau; }
 
+  /**
+   * The fragment shader Begin readies for the primitives: nullptr (default)
+   * for the exact method's (glsl/ptExactFS.glsl); the intensity blend modes
+   * (ptIntensityPass) draw the same primitives with their own. Its
+   * //PT::CellRay::Dec becomes glsl/ptCellRayFS.glsl, the pixel ray's
+   * segment through the fragment's cell.
+   */
+  void SetFragmentShader(const char* source) { this->FragmentShader = source; }
+  /// The GPU's scalars are (s - origin) * scale; set by Begin.
+  double GetScalarOrigin() const { return this->ScalarOrigin; }
+  double GetScalarScale() const { return this->ScalarScale; }
+
   void ProjectPoints(const MeshCache& mesh, const FrameState& frame) override;
   vtkShaderProgram* Begin(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh,
     const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer,
@@ -52,6 +64,7 @@ private:
   void SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame);
 
   bool LinearTau = false;
+  const char* FragmentShader = nullptr;
   bool DepthClampWasOn = false; // GL_DEPTH_CLAMP before Begin, restored by End
 
   // Once per mesh and model matrix, and per transfer function.

@@ -6,13 +6,14 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pt
 {
 
 //------------------------------------------------------------------------------
-bool MeshCache::UpdateColors(
-  vtkVolumeProperty* property, vtkMTimeType stamp, OpacityModel model, std::string& error)
+bool MeshCache::UpdateColors(vtkVolumeProperty* property, vtkMTimeType stamp, OpacityModel model,
+  std::string& error, bool everyFiniteCell)
 {
   if (this->ColorsBuiltFrom != 0 && this->ColorsBuiltFrom >= stamp)
   {
@@ -49,6 +50,16 @@ bool MeshCache::UpdateColors(
       {
         lo = std::min(lo, this->Scalars[pts[v]]);
         hi = std::max(hi, this->Scalars[pts[v]]);
+      }
+      if (everyFiniteCell)
+      {
+        bool finite = true;
+        for (int v = 0; v < 4; ++v)
+        {
+          finite = finite && std::isfinite(this->Scalars[pts[v]]);
+        }
+        this->CellVisible[c] = finite;
+        continue;
       }
       this->CellVisible[c] = tf.MaximumOpacityOver(lo, hi) > 0.0;
     }

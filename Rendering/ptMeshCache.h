@@ -44,7 +44,9 @@ struct MeshCache
   std::vector<float> PointColor; // rgb per point
   std::vector<double> PointTau;  // extinction per point
   // Cells whose whole scalar range maps to zero opacity cannot change the
-  // image: they are neither decomposed nor drawn.
+  // image: they are neither decomposed nor drawn. (The intensity blend
+  // modes see every cell whose scalars are finite: a transparent maximum
+  // still decides a pixel.)
   std::vector<unsigned char> CellVisible;
 
   // --- World coordinates (change with the mesh or the model matrix) ---
@@ -58,10 +60,12 @@ struct MeshCache
    * The transfer function (section 2.5's particle colour and density
    * tables): colour and extinction at every point, and which cells can be
    * seen at all, when stamp is newer than the last build. False, with the
-   * reason in error, for a property that cannot be used.
+   * reason in error, for a property that cannot be used. everyFiniteCell:
+   * CellVisible is whether a cell's scalars are all finite (the intensity
+   * blend modes), not whether its opacity can be above zero.
    */
-  bool UpdateColors(
-    vtkVolumeProperty* property, vtkMTimeType stamp, OpacityModel model, std::string& error);
+  bool UpdateColors(vtkVolumeProperty* property, vtkMTimeType stamp, OpacityModel model,
+    std::string& error, bool everyFiniteCell = false);
 
   /// World coordinates of the points through the volume's model matrix,
   /// kept while the mesh and the matrix are unchanged.

@@ -414,6 +414,127 @@ inline int Composite(const SegmentIntegrator& integrator, std::vector<Segment>& 
   rgba[3] = 1.0 - T;
   return pieces;
 }
+
+// The blend modes other than composite (see ptReferenceRenderer.h): the
+// segments of one ray reduced to a colour, over the background.
+struct IntensityParameters
+{
+  BlendMode Mode = BlendMode::Maximum;
+  double RangeLo = -1e300, RangeHi = 1e300; // Average: scalars that count
+  double NormOrigin = 0.0, NormScale = 1.0; // n(s) = (s - origin) * scale
+};
+
+inline double Clamp01(double v)
+{
+  return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v);
+}
+
+// The integral of a(s) n(s) ds over [lo, hi] (lo <= hi), split at the
+// opacity's kinks (splits, sorted): exact by Simpson's rule on each piece.
+double OpacityTimesNormIntegral(const TransferFunction& tf, const std::vector<double>& splits,
+  const IntensityParameters& p, double lo, double hi)
+{
+  auto f = [&](double s) { return Clamp01(tf.Opacity(s)) * (s - p.NormOrigin) * p.NormScale; };
+  double sum = 0.0;
+  double a = lo;
+  auto it = std::upper_bound(splits.begin(), splits.end(), lo);
+  while (a < hi)
+  {
+    const double b = (it != splits.end() && *it < hi) ? *it++ : hi;
+    sum += (b - a) * (f(a) + 4.0 * f(0.5 * (a + b)) + f(b)) / 6.0;
+    a = b;
+  }
+  return sum;
+}
+
+inline void Project(const SegmentIntegrator& integrator, const IntensityParameters& p,
+  const std::vector<Segment>& segs, double lengthScale, const double background[3], double rgba[4])
+{
+  const TransferFunction& tf = integrator.GetTransferFunction();
+  double C[3] = { 0.0, 0.0, 0.0 };
+  double A = 0.0;
+  if (p.Mode == BlendMode::Average)
+  {
+    double weighted = 0.0, length = 0.0;
+    for (const Segment& seg : segs)
+    {
+      const double L = (seg.T1 - seg.T0) * lengthScale;
+      const double lo = std::max(std::min(seg.S0, seg.S1), p.RangeLo);
+      const double hi = std::min(std::max(seg.S0, seg.S1), p.RangeHi);
+      if (!(L > 0.0) || lo > hi)
+      {
+        continue;
+      }
+      if (seg.S0 == seg.S1)
+      {
+        length += L;
+        weighted += L * Clamp01(tf.Opacity(seg.S0)) * (seg.S0 - p.NormOrigin) * p.NormScale;
+        continue;
+      }
+      // The scalar is linear in the length: dx = L ds / |s1 - s0|.
+      const double perScalar = L / std::fabs(seg.S1 - seg.S0);
+      length += (hi - lo) * perScalar;
+      weighted +=
+        OpacityTimesNormIntegral(tf, integrator.GetSplitScalars(), p, lo, hi) * perScalar;
+    }
+    if (length > 0.0)
+    {
+      const double v = Clamp01(weighted / length);
+      C[0] = C[1] = C[2] = v;
+      A = 1.0;
+    }
+  }
+  else if (!segs.empty())
+  {
+    const bool maximum = p.Mode == BlendMode::Maximum;
+    double s = maximum ? -std::numeric_limits<double>::infinity()
+                       : std::numeric_limits<double>::infinity();
+    for (const Segment& seg : segs)
+    {
+      s = maximum ? std::max(s, std::max(seg.S0, seg.S1)) : std::min(s, std::min(seg.S0, seg.S1));
+    }
+    double c[3];
+    tf.Color(s, c);
+    A = Clamp01(tf.Opacity(s));
+    for (int k = 0; k < 3; ++k)
+    {
+      C[k] = c[k] * A;
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    rgba[k] = C[k] + (1.0 - A) * background[k];
+  }
+  rgba[3] = A;
+}
+IntensityParameters MakeIntensityParameters(
+  BlendMode mode, const double range[2], const ReferenceMesh* mesh)
+{
+  IntensityParameters p;
+  p.Mode = mode;
+  p.RangeLo = std::min(range[0], range[1]);
+  p.RangeHi = std::max(range[0], range[1]);
+  // n(s): the scalar over the mesh's finite scalar range, as VTK
+  // normalizes a volume's scalars over the array's range.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  if (mesh)
+  {
+    for (double v : mesh->Scalars)
+    {
+      if (std::isfinite(v))
+      {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+  }
+  if (lo <= hi)
+  {
+    p.NormOrigin = lo;
+    p.NormScale = hi > lo ? 1.0 / (hi - lo) : 1.0;
+  }
+  return p;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -677,9 +798,15 @@ void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
       }
     }
   }
-  Composite(this->Integrator, segs, std::sqrt(vtkMath::Dot(ray.Direction, ray.Direction)), this->Background,
-    rgba);
+  const double lengthScale = std::sqrt(vtkMath::Dot(ray.Direction, ray.Direction));
+  if (this->Blend != BlendMode::Composite)
+  {
+    Project(this->Integrator, MakeIntensityParameters(this->Blend, this->AverageRange, this->Mesh), segs, lengthScale, this->Background, rgba);
+    return;
+  }
+  Composite(this->Integrator, segs, lengthScale, this->Background, rgba);
 }
+
 
 namespace
 {
@@ -834,6 +961,7 @@ bool ReferenceRenderer::Render(std::string& error)
   std::vector<std::int64_t> tileStart(static_cast<std::size_t>(numTiles) + 1, 0);
   std::vector<std::int64_t> tileTets;
   std::atomic<std::int64_t> segments(0), pieces(0);
+  const IntensityParameters intensity = MakeIntensityParameters(this->Blend, this->AverageRange, this->Mesh);
 
   auto work = [&]() {
     this->Statistics.Threads = vtkSMPTools::GetEstimatedNumberOfThreads();
@@ -949,8 +1077,15 @@ bool ReferenceRenderer::Render(std::string& error)
             double* px = this->Image.data() + 4 * pixel;
             const double* background =
               pixelBackground ? this->PixelBackground.data() + 3 * pixel : this->Background;
-            localPieces += Composite(this->Integrator, segs,
-              std::sqrt(vtkMath::Dot(ray.Direction, ray.Direction)), background, px);
+            const double lengthScale = std::sqrt(vtkMath::Dot(ray.Direction, ray.Direction));
+            if (this->Blend != BlendMode::Composite)
+            {
+              Project(this->Integrator, intensity, segs, lengthScale, background, px);
+            }
+            else
+            {
+              localPieces += Composite(this->Integrator, segs, lengthScale, background, px);
+            }
           }
         }
       }

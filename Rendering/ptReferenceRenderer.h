@@ -51,6 +51,22 @@
  * the background (the surface's colour, over which the volume in front of it
  * is composited).
  *
+ * Blend modes (SetBlendMode, the semantics of VTK's GPU ray cast mapper for
+ * vtkVolumeMapper's blend modes, README "Blend modes"): instead of
+ * compositing, a pixel's segments are reduced. The scalar is linear along
+ * each segment, so its extremes are at the segment's ends, exactly:
+ *  - Maximum (Minimum): s = the largest (smallest) scalar on the ray;
+ *    premultiplied colour c(s) a(s), alpha a(s), with a the scalar opacity
+ *    clamped to [0, 1] (no unit distance: it is not an integral);
+ *  - Average: the mean over the ray's length where the scalar lies in
+ *    SetAverageRange of a(s) n(s), n(s) the scalar normalized over the
+ *    mesh's (finite) scalar range, clamped to [0, 1]; grey and opaque,
+ *    (v, v, v, 1). a n is piecewise quadratic along a segment (split at the
+ *    opacity's control points), so Simpson's rule is exact on each piece.
+ * A ray that meets no cell (Average: no length in the range) gives the
+ * background with alpha 0; the result is composited over the background
+ * like the composite image: RGB = C + (1 - A) background.
+ *
  * Acceleration: tetrahedra are binned into 16 x 16 pixel tiles by the
  * screen bounding box of their part between the near and far planes (so a
  * tetrahedron partly behind the eye has a bounded box); each pixel tests the
@@ -175,6 +191,15 @@ private:
   double Tolerance = 1e-8;
 };
 
+/// How a pixel's segments become its colour (see the file comment).
+enum class BlendMode
+{
+  Composite, ///< emission-absorption, front to back (default)
+  Maximum,   ///< maximum intensity projection
+  Minimum,   ///< minimum intensity projection
+  Average    ///< average intensity projection
+};
+
 /// Counts from the last Render().
 struct VTKPTRENDERING_EXPORT ReferenceStatistics
 {
@@ -212,6 +237,14 @@ public:
     this->Background[2] = b;
   }
   void SetRelativeTolerance(double tolerance) { this->Integrator.SetRelativeTolerance(tolerance); }
+  void SetBlendMode(BlendMode mode) { this->Blend = mode; }
+  BlendMode GetBlendMode() const { return this->Blend; }
+  /// Average: only scalars in [lo, hi] count (default: all).
+  void SetAverageRange(double lo, double hi)
+  {
+    this->AverageRange[0] = lo;
+    this->AverageRange[1] = hi;
+  }
 
   /**
    * Per-pixel end of the rays (an opaque surface): H x W depths, row 0 at
@@ -273,6 +306,8 @@ public:
 private:
   const ReferenceMesh* Mesh = nullptr;
   SegmentIntegrator Integrator;
+  BlendMode Blend = BlendMode::Composite;
+  double AverageRange[2] = { -1e300, 1e300 };
   pt::Camera Camera;
   int Width = 0;
   int Height = 0;

@@ -358,6 +358,13 @@ int vtkPTReferenceRenderer::RenderImage()
   tf.SetOpacityModel(this->OpacityModel == OPACITY_MODEL_LINEAR_TAU ? pt::OpacityModel::LinearTau
                                                                     : pt::OpacityModel::Vtk);
 
+  if (this->BlendMode < COMPOSITE_BLEND || this->BlendMode > AVERAGE_INTENSITY_BLEND)
+  {
+    vtkErrorMacro("Blend mode " << this->BlendMode
+                                << " is not one the reference implements (composite, maximum, "
+                                   "minimum or average intensity).");
+    return 0;
+  }
   vtkCamera* cam = this->Camera;
   if (!cam)
   {
@@ -386,6 +393,10 @@ int vtkPTReferenceRenderer::RenderImage()
   renderer.SetSize(this->Size[0], this->Size[1]);
   renderer.SetBackground(this->Background[0], this->Background[1], this->Background[2]);
   renderer.SetRelativeTolerance(this->RelativeTolerance);
+  static const pt::BlendMode modes[] = { pt::BlendMode::Composite, pt::BlendMode::Maximum,
+    pt::BlendMode::Minimum, pt::BlendMode::Average };
+  renderer.SetBlendMode(modes[this->BlendMode]);
+  renderer.SetAverageRange(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
   renderer.SetNumberOfThreads(this->NumberOfThreads);
   if (!this->UpdateOpaqueLayer(cam))
   {
@@ -509,6 +520,9 @@ void vtkPTReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScalarComponent: " << this->ScalarComponent << "\n";
   os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
   os << indent << "OpacityModel: " << this->OpacityModel << "\n";
+  os << indent << "BlendMode: " << this->BlendMode << "\n";
+  os << indent << "AverageIPScalarRange: " << this->AverageIPScalarRange[0] << " "
+     << this->AverageIPScalarRange[1] << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "

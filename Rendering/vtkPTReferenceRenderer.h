@@ -111,6 +111,34 @@ public:
   void SetOpacityModelToLinearTau() { this->SetOpacityModel(OPACITY_MODEL_LINEAR_TAU); }
   ///@}
 
+  /**
+   * Blend mode, with vtkVolumeMapper's values and VTK's GPU ray cast
+   * semantics (pt::ReferenceRenderer, README "Blend modes"):
+   * COMPOSITE_BLEND (default) integrates emission and absorption;
+   * MAXIMUM_INTENSITY_BLEND (MINIMUM_INTENSITY_BLEND) gives the ray's largest
+   * (smallest) scalar s as colour(s) opacity(s), alpha opacity(s);
+   * AVERAGE_INTENSITY_BLEND the length-weighted mean of opacity(s) times s
+   * normalized over the scalar range, over the parts of the ray whose scalar
+   * lies in AverageIPScalarRange, grey and opaque. Other values are refused
+   * by Render().
+   */
+  enum BlendModes
+  {
+    COMPOSITE_BLEND = 0,
+    MAXIMUM_INTENSITY_BLEND = 1,
+    MINIMUM_INTENSITY_BLEND = 2,
+    AVERAGE_INTENSITY_BLEND = 3
+  };
+  vtkSetMacro(BlendMode, int);
+  vtkGetMacro(BlendMode, int);
+  void SetBlendModeToComposite() { this->SetBlendMode(COMPOSITE_BLEND); }
+  void SetBlendModeToMaximumIntensity() { this->SetBlendMode(MAXIMUM_INTENSITY_BLEND); }
+  void SetBlendModeToMinimumIntensity() { this->SetBlendMode(MINIMUM_INTENSITY_BLEND); }
+  void SetBlendModeToAverageIntensity() { this->SetBlendMode(AVERAGE_INTENSITY_BLEND); }
+  /// Scalars averaged by AVERAGE_INTENSITY_BLEND (default: all, as vtkVolumeMapper's).
+  vtkSetVector2Macro(AverageIPScalarRange, double);
+  vtkGetVector2Macro(AverageIPScalarRange, double);
+
   ///@{
   /// The camera (its clipping range is used as it is).
   void SetCamera(vtkCamera* camera);
@@ -221,6 +249,8 @@ protected:
   int ScalarComponent = 0;
   vtkVolumeProperty* VolumeProperty = nullptr;
   int OpacityModel = OPACITY_MODEL_VTK;
+  int BlendMode = COMPOSITE_BLEND;
+  double AverageIPScalarRange[2] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MAX };
   vtkCamera* Camera = nullptr;
   int Size[2] = { 300, 300 };
   double Background[3] = { 0.0, 0.0, 0.0 };

@@ -4,6 +4,8 @@
 #include "ptClassicPass.h"
 #include "ptExactPass.h"
 #include "ptFrameState.h"
+#include "ptIntensityPass.h"
+#include "ptIntensityResolve.h"
 #include "ptMeshCache.h"
 #include "ptRenderTarget.h"
 #include "ptTetrahedralMesh.h"
@@ -31,6 +33,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,6 +57,10 @@ struct vtkPTVolumeMapper::Internals
   pt::ClassicPass Classic;
   pt::ExactPass Exact;
   pt::ABuffer ABuffer;
+  // The intensity blend modes draw the exact pass's primitives (RenderIntensity).
+  pt::IntensityPass Intensity{ Exact };
+  pt::IntensityResolve IntensityResolve;
+  std::vector<vtkIdType> NoOrder; // 0, 1, 2, ...: the intensity modes' slots
   bool WarnedNoABuffer = false;
   std::string LastInputError; // InputError: the message and the state it was said in
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
@@ -120,6 +127,8 @@ const char* vtkPTVolumeMapper::GetOrderingName(int ordering)
       return "order-independent";
     case ORDERING_CUSTOM:
       return "custom";
+    case ORDERING_NONE:
+      return "none";
     default:
       return nullptr;
   }
@@ -132,6 +141,35 @@ int vtkPTVolumeMapper::GetOrderingFromName(const char* name)
     if (name && std::string(name) == GetOrderingName(ordering))
     {
       return ordering;
+    }
+  }
+  return -1;
+}
+
+const char* vtkPTVolumeMapper::GetBlendModeName(int blendMode)
+{
+  switch (blendMode)
+  {
+    case COMPOSITE_BLEND:
+      return "composite";
+    case MAXIMUM_INTENSITY_BLEND:
+      return "maximum";
+    case MINIMUM_INTENSITY_BLEND:
+      return "minimum";
+    case AVERAGE_INTENSITY_BLEND:
+      return "average";
+    default:
+      return nullptr;
+  }
+}
+
+int vtkPTVolumeMapper::GetBlendModeFromName(const char* name)
+{
+  for (int mode = COMPOSITE_BLEND; mode <= AVERAGE_INTENSITY_BLEND; ++mode)
+  {
+    if (name && std::string(name) == GetBlendModeName(mode))
+    {
+      return mode;
     }
   }
   return -1;
@@ -161,10 +199,11 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // As vtkAlgorithm's executive does before each execution.
   this->AbortExecute = 0;
   this->LastRenderAborted = false;
-  if (this->BlendMode != COMPOSITE_BLEND)
+  if (!GetBlendModeName(this->BlendMode))
   {
-    this->InputError(Message() << "Only composite blending is supported: projected tetrahedra "
-                                  "composite back to front (section 2.6).",
+    this->InputError(Message() << "Blend mode " << this->BlendMode
+                               << " is not supported: composite, maximum, minimum or average "
+                                  "intensity.",
       vol);
     return;
   }
@@ -191,6 +230,15 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   impl.Exact.SetLinearTau(this->OpacityModel == OPACITY_MODEL_LINEAR_TAU);
   pt::CellPass& pass =
     this->Method == EXACT ? static_cast<pt::CellPass&>(impl.Exact) : impl.Classic;
+  if (this->BlendMode != COMPOSITE_BLEND)
+  {
+    // Maximum, minimum, average: no visibility order (RenderIntensity).
+    this->RenderIntensity(ren, vol, frame);
+    total->StopTimer();
+    this->LastRenderTime = total->GetElapsedTime();
+    this->TimeToDraw = this->LastRenderTime;
+    return;
+  }
 
   // 1. Visibility order, or none with the A-buffer [sort].
   vtkNew<vtkTimerLog> stage;
@@ -366,8 +414,9 @@ bool vtkPTVolumeMapper::UpdateColors(vtkVolume* vol)
     ? pt::OpacityModel::LinearTau
     : pt::OpacityModel::Vtk;
   std::string error;
-  if (!this->Impl->Mesh.UpdateColors(
-        property, std::max(property->GetMTime(), this->GetMTime()), model, error))
+  // The intensity blend modes draw every cell with finite scalars.
+  if (!this->Impl->Mesh.UpdateColors(property, std::max(property->GetMTime(), this->GetMTime()),
+        model, error, this->BlendMode != COMPOSITE_BLEND))
   {
     this->InputError(Message() << "Bad volume property: " << error << ".", vol);
     return false;
@@ -586,6 +635,102 @@ bool vtkPTVolumeMapper::DrawCells(
 }
 
 //------------------------------------------------------------------------------
+// The intensity blend modes (see SetBlendMode): maximum, minimum and average
+// need no visibility order, so the sort stage is skipped; the points are
+// projected as for the exact method [decompose] and its primitives drawn,
+// reduced and resolved [draw].
+void vtkPTVolumeMapper::RenderIntensity(vtkRenderer* ren, vtkVolume*, pt::FrameState& frame)
+{
+  Internals& impl = *this->Impl;
+  // [sort]: none. The passes still walk slots, in cell order.
+  this->LastSortTime = 0.0;
+  this->LastOrderingUsed = ORDERING_NONE;
+  this->LastNumberOfCellsInCycles = 0;
+  this->LastFrameFellBack = false;
+  if (static_cast<vtkIdType>(impl.NoOrder.size()) != frame.NumberOfCells)
+  {
+    impl.NoOrder.resize(static_cast<std::size_t>(frame.NumberOfCells));
+    std::iota(impl.NoOrder.begin(), impl.NoOrder.end(), vtkIdType(0));
+  }
+  frame.Order = impl.NoOrder.data();
+  frame.OrderIndependent = false;
+  impl.Intensity.SetBlend(this->BlendMode);
+  impl.Intensity.SetAverageRange(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
+
+  vtkNew<vtkTimerLog> stage;
+  stage->StartTimer();
+  impl.Intensity.ProjectPoints(impl.Mesh, frame);
+  stage->StopTimer();
+  this->LastDecomposeTime = stage->GetElapsedTime();
+
+  stage->StartTimer();
+  this->DrawIntensity(ren, frame);
+  stage->StopTimer();
+  this->LastDecomposeTime += frame.BatchTime;
+  this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime;
+  this->SetCellCounts(frame.Counts);
+}
+
+// DrawVolume for the intensity modes: the cells into the intensity pass's
+// own target, then its resolve into the float buffer (the scene's depth read
+// as a texture, as the exact method does), composited over the window.
+bool vtkPTVolumeMapper::DrawIntensity(vtkRenderer* ren, pt::FrameState& frame)
+{
+  Internals& impl = *this->Impl;
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    vtkErrorMacro("vtkPTVolumeMapper needs an OpenGL render window.");
+    return false;
+  }
+  if (impl.Context && impl.Context != renWin)
+  {
+    this->ReleaseGraphicsResources(impl.Context);
+  }
+  impl.Context = renWin;
+  if (frame.Size[0] <= 0 || frame.Size[1] <= 0)
+  {
+    return true;
+  }
+  if (!impl.Target.Begin(renWin, frame.Size, frame.Origin, true, this))
+  {
+    return false;
+  }
+  bool ok = true;
+  {
+    pt::RenderTarget::DrawScope scope(renWin->GetState(), frame.Size);
+    ok = impl.Intensity.Draw(renWin, impl.Mesh, frame, impl.Target.GetSceneDepth(), nullptr, this,
+      [&](vtkShaderProgram* program, double fraction) {
+        this->SetCellCounts(frame.Counts);
+        return this->ContinueFrame(renWin, program, fraction);
+      });
+    if (ok && !this->LastRenderAborted)
+    {
+      ok = impl.IntensityResolve.Draw(renWin, impl.Mesh, impl.Intensity.GetIntensity(),
+        this->BlendMode, impl.Exact.GetScalarOrigin(), impl.Exact.GetScalarScale(), this);
+    }
+  }
+  if (ok && !this->LastRenderAborted && this->CaptureVolumeImage)
+  {
+    impl.Target.ReadVolumeImage(impl.VolumeImage, this);
+  }
+  impl.Target.End(renWin);
+  if (!ok || this->LastRenderAborted)
+  {
+    return ok;
+  }
+  if (!impl.Target.Composite(renWin, frame.Origin, this))
+  {
+    return false;
+  }
+  if (this->SynchronizeTiming)
+  {
+    glFinish();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 // After a batch: progress, then, unless it was the last (fraction 1), the
 // render window's abort check (its AbortCheckEvent, at most 5 a second) and
 // the mapper's AbortExecute. Observers may render or change the context, so
@@ -629,6 +774,8 @@ void vtkPTVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.Classic.ReleaseGraphicsResources(window);
   impl.Exact.ReleaseGraphicsResources(window);
   impl.ABuffer.ReleaseGraphicsResources();
+  impl.Intensity.ReleaseGraphicsResources(window);
+  impl.IntensityResolve.ReleaseGraphicsResources(window);
   impl.Target.ReleaseGraphicsResources(window);
   impl.Context = nullptr;
 }
@@ -652,6 +799,9 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   const int* imageSize = this->Impl->VolumeImage->GetDimensions();
   os << indent << "CaptureVolumeImage: " << this->CaptureVolumeImage << " (last image "
      << imageSize[0] << " x " << imageSize[1] << ")\n";
+  os << indent << "BlendMode: " << (GetBlendModeName(this->BlendMode) ? GetBlendModeName(this->BlendMode) : "unsupported")
+     << " (" << this->BlendMode << "), AverageIPScalarRange: " << this->AverageIPScalarRange[0]
+     << " " << this->AverageIPScalarRange[1] << "\n";
   os << indent << "Ordering: " << GetOrderingName(this->Ordering) << " (last frame "
      << GetOrderingName(this->LastOrderingUsed) << ", " << this->LastNumberOfCellsInCycles
      << " cells in cycles)\n";

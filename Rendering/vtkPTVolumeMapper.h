@@ -28,6 +28,12 @@
  * Cells that cannot change the image (zero opacity over their scalar range,
  * or outside the view frustum) are counted and not drawn.
  *
+ * Blend modes (SetBlendMode, vtkVolumeMapper's values, ParaView's "Blend
+ * Mode"): COMPOSITE_BLEND (default) is the above. MAXIMUM_INTENSITY_BLEND,
+ * MINIMUM_INTENSITY_BLEND and AVERAGE_INTENSITY_BLEND reduce each pixel's
+ * ray instead, exactly and with no visibility order, whatever the Method
+ * (see SetBlendMode).
+ *
  * Input: a vtkUnstructuredGrid (or any vtkDataSet) with point scalars.
  * Cells that are not tetrahedra are split by vtkPTTetrahedralize, once per
  * input change. Cell scalars are refused with an error that says how to
@@ -97,6 +103,44 @@ public:
   static const char* GetMethodName(int method);
   /// Returns the method for a name such as "classic", or -1.
   static int GetMethodFromName(const char* name);
+
+  /**
+   * Blend modes: vtkUnstructuredGridVolumeMapper's COMPOSITE_BLEND (0) and
+   * MAXIMUM_INTENSITY_BLEND (1), and these two, with vtkVolumeMapper's
+   * values. The intensity modes follow VTK's GPU ray cast mapper:
+   *  - MAXIMUM (MINIMUM): s the largest (smallest) scalar along the pixel's
+   *    ray; colour c(s) a(s), alpha a(s), a the scalar opacity as it is (no
+   *    unit distance);
+   *  - AVERAGE: the mean, over the ray's length whose scalar lies in
+   *    AverageIPScalarRange, of a(s) times s normalized over the scalar
+   *    range (its finite values), clamped to [0, 1]: grey and opaque,
+   *    (v, v, v, 1).
+   * A pixel no cell covers (average: none in the range) stays empty. The
+   * scalar is linear along a ray's segment through a tetrahedron, so its
+   * extremes are at the segment's ends and the average's integral has a
+   * closed form: the modes are exact (pt::ReferenceRenderer implements the
+   * same), need no visibility order (no sort: GetLastOrderingUsed() says
+   * ORDERING_NONE and GetLastSortTime() is 0) and draw the exact method's
+   * primitives whichever Method is set (the classic method's colours at
+   * vertices mean nothing for a maximum). Every cell whose scalars are
+   * finite is drawn, transparent or not; cells with a non-finite scalar are
+   * skipped (counted as transparent). Opaque geometry ends the segments.
+   * Other blend modes are refused with an error.
+   */
+  enum IntensityBlendModes
+  {
+    MINIMUM_INTENSITY_BLEND = 2,
+    AVERAGE_INTENSITY_BLEND = 3
+  };
+  void SetBlendModeToMinimumIntensity() { this->SetBlendMode(MINIMUM_INTENSITY_BLEND); }
+  void SetBlendModeToAverageIntensity() { this->SetBlendMode(AVERAGE_INTENSITY_BLEND); }
+  /// "composite", "maximum", "minimum", "average"; nullptr for another value.
+  static const char* GetBlendModeName(int blendMode);
+  /// The blend mode for a name such as "maximum", or -1.
+  static int GetBlendModeFromName(const char* name);
+  /// Scalars AVERAGE_INTENSITY_BLEND averages (default: all, as vtkVolumeMapper's).
+  vtkSetVector2Macro(AverageIPScalarRange, double);
+  vtkGetVector2Macro(AverageIPScalarRange, double);
 
   /**
    * Section 2.5: opacity at the thick vertex from its thickness l and the
@@ -171,11 +215,13 @@ public:
     ORDERING_MPVO = 2,
     ORDERING_ORDER_INDEPENDENT = 3,
     /// Reported by GetLastOrderingUsed() when SetVisibilitySort's sort drew.
-    ORDERING_CUSTOM = 4
+    ORDERING_CUSTOM = 4,
+    /// Reported by GetLastOrderingUsed() for the intensity blend modes: no order at all.
+    ORDERING_NONE = 5
   };
   vtkSetClampMacro(Ordering, int, ORDERING_AUTOMATIC, ORDERING_ORDER_INDEPENDENT);
   vtkGetMacro(Ordering, int);
-  /// "automatic", "centroid", "mpvo", "order-independent", "custom"; nullptr if unknown.
+  /// "automatic", "centroid", "mpvo", "order-independent", "custom", "none"; nullptr if unknown.
   static const char* GetOrderingName(int ordering);
   /// The ordering for a name, or -1.
   static int GetOrderingFromName(const char* name);
@@ -303,6 +349,7 @@ protected:
   int Ordering = ORDERING_AUTOMATIC;
   int LastOrderingUsed = ORDERING_MPVO;
   vtkIdType LastNumberOfCellsInCycles = 0;
+  double AverageIPScalarRange[2] = { VTK_FLOAT_MIN, VTK_FLOAT_MAX };
   int ABufferMemoryBudget = 512;
   vtkIdType LastABufferFragments = 0;
   bool LastFrameFellBack = false;
@@ -329,6 +376,14 @@ protected:
   bool DrawCells(vtkOpenGLRenderWindow* renWin, pt::CellPass& pass, pt::FrameState& frame);
   bool ContinueFrame(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction);
   void SetCellCounts(const pt::CellCounts& counts);
+  /**
+   * The intensity blend modes' frame, after the mesh and the colours are up
+   * to date: no sort, the exact method's primitives reduced by
+   * pt::IntensityPass and resolved by pt::IntensityResolve into the float
+   * buffer, which is then composited as usual.
+   */
+  void RenderIntensity(vtkRenderer* ren, vtkVolume* vol, pt::FrameState& frame);
+  bool DrawIntensity(vtkRenderer* ren, pt::FrameState& frame);
   /**
    * An error in the input or the volume property, through vtkErrorMacro
    * once per cause: the same message again only once the input, the

@@ -37,6 +37,33 @@ foreach (scene IN ITEMS
     TIMEOUT 600)
 endforeach ()
 
+# The intensity blend modes (maximum, minimum, average intensity projection)
+# against the reference, both methods, within 1/255 in float everywhere
+# (TestBlendModes.py): the built-in scene, its opacity mirrored (the minimum
+# seen; the maximum of transparent cells decides a pixel), a restricted
+# AverageIPScalarRange, NaN scalars, an opaque sphere cutting the segments,
+# and two real meshes (non-convex spx, fertility; skip, status 125, when the
+# file is absent).
+foreach (case IN ITEMS
+    builtin:maximum builtin:average builtin_inverted:minimum builtin_inverted:maximum
+    builtin_average_range:average builtin_nan:maximum builtin_nan:average
+    opaque_sphere:maximum opaque_sphere:average
+    spx:maximum spx:minimum spx:average fertility:maximum)
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 scene)
+  list(GET parts 1 mode)
+  add_test(NAME Accuracy_blend_${scene}_${mode}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBlendModes.py"
+      --output-dir "${PT_TEST_OUTPUT_DIR}/Accuracy"
+      --data-dir "${PT_DATA_DIR}"
+      ${scene} ${mode})
+  set_tests_properties(Accuracy_blend_${scene}_${mode} PROPERTIES
+    ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
+    SKIP_RETURN_CODE 125
+    LABELS "accuracy"
+    TIMEOUT 600)
+endforeach ()
+
 # ptrender --method reference: the same scene through the reference, its
 # --raw (A = 1 - T) and PNG, --frames, and agreement with the exact method
 # (raw_float: the two --raw in float).

@@ -167,10 +167,22 @@ int main()
   EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("component") != std::string::npos);
   scene.Mapper->SetVectorComponent(0);
 
-  // Maximum intensity blending is not what the method does.
-  scene.Mapper->SetBlendModeToMaximumIntensity();
+  // The intensity blend modes render, no error; additive blending (4) is
+  // not one the mapper has.
+  for (int mode : { static_cast<int>(vtkPTVolumeMapper::MAXIMUM_INTENSITY_BLEND),
+         static_cast<int>(vtkPTVolumeMapper::MINIMUM_INTENSITY_BLEND),
+         static_cast<int>(vtkPTVolumeMapper::AVERAGE_INTENSITY_BLEND) })
+  {
+    scene.Mapper->SetBlendMode(mode);
+    scene.Render(tets);
+    EXPECT(scene.Log.Count == 0);
+    EXPECT(scene.Mapper->GetNumberOfTrianglesDrawn() > 0);
+    EXPECT(scene.Mapper->GetLastOrderingUsed() == vtkPTVolumeMapper::ORDERING_NONE);
+  }
+  scene.Mapper->SetBlendMode(4);
   scene.Render(tets);
-  EXPECT(scene.Log.Count >= 1 && scene.Log.LastMessage.find("composite") != std::string::npos);
+  std::printf("additive blending: %s\n", scene.Log.LastMessage.c_str());
+  EXPECT(scene.Log.Count == 1 && scene.Log.LastMessage.find("Blend mode 4") != std::string::npos);
   scene.Mapper->SetBlendModeToComposite();
 
   // A property without opacity points, and a zero unit distance.

@@ -1,0 +1,108 @@
+// The pixel ray's segment through one tetrahedron, shared by the fragment
+// shaders that draw the exact method's primitives (pt::ExactPass): the
+// intensity modes' (ptIntensityFS.glsl). Substituted for //PT::CellRay::Dec.
+//
+// The fragment's ray comes from its pixel centre alone (not from where the
+// primitive drawn lies), so any primitive covering the pixel serves: the
+// ray enters the cell at the last plane it crosses inwards (or at the near
+// clipping plane) and leaves it at the first plane it crosses outwards (or
+// at the far clipping plane, or at the opaque surface drawn before). The
+// scalar is linear along the segment.
+
+// 6 texels per cell: 4 planes, gradient, centroid; cellsPerChunk cells a
+// buffer (one buffer holds at most the driver's limit of texels).
+uniform samplerBuffer tetData0;
+uniform samplerBuffer tetData1;
+uniform samplerBuffer tetData2;
+uniform samplerBuffer tetData3;
+uniform int cellsPerChunk;
+uniform sampler2D sceneDepth;      // opaque geometry's depth, window sized
+uniform mat4 clipToWorld;
+// Everything about the camera relative to the mesh centre (ptExactPass.cxx):
+uniform mat3 pixelOrigin;          // (NDC x, y, 1) -> where the pixel's ray crosses the
+                                   // plane through the mesh centre normal to viewDirection
+uniform mat3 pixelDirection;       // (NDC x, y, 1) -> the ray's direction (perspective)
+uniform vec4 viewport;             // x, y, width, height of the renderer
+uniform vec3 viewDirection;        // direction of projection, unit
+uniform int parallelProjection;
+uniform float nearOffset;          // the clipping planes' distances along viewDirection
+uniform float farOffset;           // from the mesh centre's plane (negative: in front)
+
+// Texel k (0 to 5) of a cell.
+vec4 CellTexel(int cell, int k)
+{
+  int chunk = cell / cellsPerChunk;
+  int texel = 6 * (cell - chunk * cellsPerChunk) + k;
+  if (chunk == 0)
+  {
+    return texelFetch(tetData0, texel);
+  }
+  if (chunk == 1)
+  {
+    return texelFetch(tetData1, texel);
+  }
+  if (chunk == 2)
+  {
+    return texelFetch(tetData2, texel);
+  }
+  return texelFetch(tetData3, texel);
+}
+
+// The segment of this fragment's pixel ray in `cell`: its scalars at the
+// front and the back (the GPU's mapped scalars) and its world length;
+// false when the ray misses the cell or the segment is empty.
+bool CellSegment(int cell, out float sFront, out float sBack, out float segmentLength)
+{
+  vec2 ndcXY = 2.0 * gl_FragCoord.xy / viewport.zw - 1.0;
+  vec3 dir = (parallelProjection != 0) ? viewDirection
+                                        : normalize(pixelDirection * vec3(ndcXY, 1.0));
+  vec3 origin = pixelOrigin * vec3(ndcXY, 1.0);
+  // Relative to the cell's centroid c, distances along the ray from the
+  // ray's point o nearest c: small numbers that keep thin cells' digits.
+  vec3 c = CellTexel(cell, 5).xyz;
+  vec3 q = origin - c;
+  vec3 o = q - dot(q, dir) * dir; // o - c
+
+  // Inside the cell every plane's signed distance is negative.
+  float tEnter = -3.0e38;
+  float tExit = 3.0e38;
+  for (int k = 0; k < 4; ++k)
+  {
+    vec4 plane = CellTexel(cell, k);
+    float nd = dot(plane.xyz, dir);
+    float dist = dot(plane.xyz, o) + plane.w;
+    if (nd > 0.0)
+    {
+      tExit = min(tExit, -dist / nd);
+    }
+    else if (nd < 0.0)
+    {
+      tEnter = max(tEnter, -dist / nd);
+    }
+    else if (dist > 0.0)
+    {
+      return false; // parallel to a face, outside it
+    }
+  }
+  // Nothing outside the clipping range is seen.
+  vec3 oFromCenter = c + o;
+  float depthRate = dot(viewDirection, dir); // > 0: depth gained per unit along the ray
+  tEnter = max(tEnter, (nearOffset - dot(viewDirection, oFromCenter)) / depthRate);
+  tExit = min(tExit, (farOffset - dot(viewDirection, oFromCenter)) / depthRate);
+  // An opaque surface ends the segment.
+  float opaque = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
+  if (opaque < 1.0)
+  {
+    vec4 w = clipToWorld * vec4(ndcXY, 2.0 * opaque - 1.0, 1.0);
+    tExit = min(tExit, dot((w.xyz / w.w - c) - o, dir));
+  }
+  if (tEnter >= tExit)
+  {
+    return false;
+  }
+  vec4 gradient = CellTexel(cell, 4);
+  sFront = dot(gradient.xyz, o + tEnter * dir) + gradient.w;
+  sBack = dot(gradient.xyz, o + tExit * dir) + gradient.w;
+  segmentLength = tExit - tEnter;
+  return true;
+}
