@@ -10,6 +10,7 @@ namespace ptrender
 const char* const Usage =
   "usage: ptrender [--input FILE] [--scalar NAME] [--component K|magnitude] [--tf tf.json] "
   "[--camera camera.json] [--size W H] [--method NAME] [--sort ORDERING] "
+  "[--blend composite|maximum|minimum|average] "
   "[--integration exponential|linear] "
   "[--opacity-model vtk|linear-tau] [--output out.png] [--raw out.npy] [--frames N] "
   "[--background-grid] [--save-tf FILE] [--save-camera FILE] [--help]";
@@ -68,6 +69,14 @@ optional. camera.json needs position, focal_point, view_up, and view_angle
                       visibility ordering (default automatic: MPVO, or the
                       per-pixel A-buffer when the mesh is not convex or the
                       order has cycles; --frames reports the one used).
+  --blend composite|maximum|minimum|average
+                      blend mode (default composite), as vtkVolumeMapper's and
+                      ParaView's "Blend Mode": maximum / minimum intensity
+                      projection (colour and opacity of the ray's largest /
+                      smallest scalar) or average (grey: the opacity-weighted
+                      normalized scalar averaged along the ray). Exact for both
+                      methods and the reference, and unsorted (--sort does not
+                      apply; --frames reports ordering_used "none").
   --method NAME       rendering method of vtkPTVolumeMapper (default classic,
                       the 1990 paper); known: @METHODS@. Or `reference`: the
                       exact CPU ray caster vtkPTReferenceRenderer instead of the

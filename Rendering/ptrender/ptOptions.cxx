@@ -152,6 +152,13 @@ Parser::Parser(Options& opt)
       ValueError("unknown ordering '" + v + "' (known: automatic centroid mpvo order-independent)");
     }
   });
+  this->Value("--blend", "a blend mode name", [&](const std::string& v) {
+    opt.Blend = vtkPTVolumeMapper::GetBlendModeFromName(v.c_str());
+    if (opt.Blend < 0)
+    {
+      ValueError("--blend must be composite, maximum, minimum or average, got '" + v + "'");
+    }
+  });
   this->Value("--integration", "exponential or linear", [&](const std::string& v) {
     if (v == "exponential")
     {

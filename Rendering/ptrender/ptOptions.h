@@ -30,6 +30,7 @@ struct Options
   int Size[2] = { 512, 512 };
   int Method = vtkPTVolumeMapper::CLASSIC;
   int Ordering = vtkPTVolumeMapper::ORDERING_AUTOMATIC;
+  int Blend = vtkPTVolumeMapper::COMPOSITE_BLEND; ///< --blend (mapper and reference alike)
   bool Reference = false; ///< --method reference: vtkPTReferenceRenderer, not the mapper
   int Integration = vtkPTVolumeMapper::EXPONENTIAL;
   std::string OpacityModel; ///< "vtk" or "linear-tau"; empty: from tf.json

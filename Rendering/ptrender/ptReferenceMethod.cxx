@@ -116,6 +116,7 @@ bool ReferenceMethod::RenderFirstFrame()
   reference->SetScalarArrayName("ptrender_scalars");
   reference->SetVolumeProperty(this->View.Property);
   reference->SetOpacityModel(this->View.Mapper->GetOpacityModel());
+  reference->SetBlendMode(this->View.Mapper->GetBlendMode());
   reference->SetCamera(this->View.Camera);
   reference->SetSize(this->Options.Size[0], this->Options.Size[1]);
   const double* background = this->View.TF.Background.data();
@@ -177,6 +178,7 @@ std::string ReferenceMethod::FramesLine(int frames) const
   line["median_s"] = { { "sort", 0.0 }, { "classify_decompose", 0.0 }, { "draw", 0.0 },
     { "total", Median(this->Total) } };
   line["method"] = "reference";
+  line["blend"] = vtkPTVolumeMapper::GetBlendModeName(this->View.Mapper->GetBlendMode());
   line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
 }

@@ -140,6 +140,7 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
   mapper->SetInputConnection(mesh.Tetrahedralizer->GetOutputPort());
   mapper->SetMethod(opt.Method);
   mapper->SetOrdering(opt.Ordering);
+  mapper->SetBlendMode(opt.Blend);
   mapper->SetIntegrationForm(opt.Integration);
   mapper->SetOpacityModel(this->TF.Function.GetOpacityModel() == pt::OpacityModel::LinearTau
       ? vtkPTVolumeMapper::OPACITY_MODEL_LINEAR_TAU

@@ -162,6 +162,33 @@ def case_raw_float(c):
               "A differs by %.3e >= %.1e" % (d[..., 3].max(), RAW_FLOAT_MAX_ERROR))
 
 
+def case_blend(c):
+    """--blend maximum|minimum|average reaches the mapper (both methods) and the reference
+    alike: --raw within RAW_FLOAT_MAX_ERROR of each other, no sort (ordering_used "none"),
+    and an image that is not the composite one."""
+    composite = c.render("reference")[1]
+    for blend in ("maximum", "minimum", "average"):
+        _, ref_raw, _ = c.render("reference", "--blend", blend)
+        check(np.abs(ref_raw.astype(np.float64) - composite).max() > 0.05,
+              "--blend %s: the reference's image is the composite one" % blend)
+        for method in ("exact", "classic"):
+            _, raw, _ = c.render(method, "--blend", blend)
+            d = np.abs(raw.astype(np.float64) - ref_raw.astype(np.float64))
+            print("--blend %s: largest |%s - reference| RGB %.3e, A %.3e"
+                  % (blend, method, d[..., :3].max(), d[..., 3].max()))
+            check(d.max() < RAW_FLOAT_MAX_ERROR,
+                  "--blend %s, %s: differs by %.3e >= %.1e"
+                  % (blend, method, d.max(), RAW_FLOAT_MAX_ERROR))
+        proc = c.run("--method", "exact", "--blend", blend, "--frames", 1, "--size", 64, 48,
+                     "--output", c.path("blend_frames.png"))
+        doc = json.loads(proc.stdout.strip().splitlines()[-1])
+        check(doc["blend"] == blend and doc["ordering_used"] == "none"
+              and doc["median_s"]["sort"] == 0.0, "--blend %s --frames: %r" % (blend, doc))
+    proc = c.run("--blend", "additive")
+    check(proc.returncode == 2 and "--blend" in proc.stderr,
+          "--blend additive: status %d, %r" % (proc.returncode, proc.stderr))
+
+
 def case_frames(c):
     """--frames re-renders while orbiting; one JSON line on stdout."""
     proc = c.run("--method", "reference", "--frames", 2, "--size", 64, 48, "--output",
