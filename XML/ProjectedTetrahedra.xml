@@ -58,6 +58,51 @@
           Python: display.Method = 'Classic (1990)' or 'Exact' (or 0, 1).
         </Documentation>
       </IntVectorProperty>
+      <!-- ParaView 5.11's unstructured and structured Volume representations
+           have no BlendMode of their own (its image one offers Composite,
+           Isosurface and Slice only), so this one, exposed below, is new
+           there. Were a representation to define BlendMode itself, the
+           exposed property would need override="1" (a second property of
+           one name crashes ParaView). Values: vtkVolumeMapper's. -->
+      <IntVectorProperty name="BlendMode"
+                         label="Blend Mode"
+                         command="SetBlendMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Composite" />
+          <Entry value="1" text="Maximum Intensity" />
+          <Entry value="2" text="Minimum Intensity" />
+          <Entry value="3" text="Average Intensity" />
+        </EnumerationDomain>
+        <Documentation>
+          Composite: emission and absorption, composited in visibility
+          order. Maximum (Minimum) Intensity: each pixel shows the colour
+          and opacity of the largest (smallest) scalar along its ray, as
+          VTK's GPU ray cast mapper does for images. Average Intensity: grey,
+          the ray's length-weighted mean of opacity times the scalar
+          normalized over its range (only scalars in Average IP Scalar
+          Range count). The intensity modes are exact for both methods and
+          need no visibility order (no sort). Python: display.BlendMode =
+          'Maximum Intensity' (or 0 to 3).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AverageIPScalarRange"
+                            label="Average IP Scalar Range"
+                            command="SetAverageIPScalarRange"
+                            number_of_elements="2"
+                            default_values="-1e38 1e38">
+        <Documentation>
+          Average Intensity only: the scalars that are averaged (default:
+          all, as vtkVolumeMapper's).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="BlendMode"
+                                   value="3" />
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="IntegrationForm"
                          label="Integration Form"
                          command="SetIntegrationForm"
@@ -178,6 +223,7 @@
           <Entry value="2" text="MPVO" />
           <Entry value="3" text="Order Independent (A-buffer)" />
           <Entry value="4" text="Custom" />
+          <Entry value="5" text="None (intensity blend mode)" />
         </EnumerationDomain>
         <Documentation>
           The ordering that drew the last frame (Automatic resolved; MPVO
@@ -328,6 +374,8 @@
                  Select Mapper. -->
             <PropertyGroup label="Volume Rendering">
               <Property name="Method" />
+              <Property name="BlendMode" />
+              <Property name="AverageIPScalarRange" />
               <Property name="IntegrationForm" />
               <Property name="OpacityModel" />
               <Property name="Ordering" />
@@ -390,6 +438,8 @@
                  Select Mapper. -->
             <PropertyGroup label="Volume Rendering">
               <Property name="Method" />
+              <Property name="BlendMode" />
+              <Property name="AverageIPScalarRange" />
               <Property name="IntegrationForm" />
               <Property name="OpacityModel" />
               <Property name="Ordering" />

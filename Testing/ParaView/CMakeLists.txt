@@ -106,6 +106,19 @@ set_tests_properties(ParaViewPTVectorColoring PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
   TIMEOUT 300)
 
+# ParaViewPTBlendMode: the representation's Blend Mode (Maximum, Minimum,
+# Average Intensity) reaches the mapper, and both methods render what the
+# reference renderer does, within 1/255 in float, with no sort.
+add_test(NAME ParaViewPTBlendMode
+  COMMAND "${pt_pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPTBlendMode.py"
+    --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+    -T "${PT_TEST_OUTPUT_DIR}")
+set_tests_properties(ParaViewPTBlendMode PROPERTIES
+  LABELS "paraview;rendering"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
+  FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
+  TIMEOUT 300)
+
 # ParaViewPTClientServer: a pvserver started by the test on a free localhost
 # port and a pvpython client, for the plugin loaded on both sides (renders
 # with our mode), on the server only and on the client only (no crash, the

@@ -89,8 +89,8 @@ def panel():
         group = proxy.GetPropertyGroup(i)
         for j in range(group.GetNumberOfProperties()):
             groups.setdefault(proxy.GetPropertyName(group.GetProperty(j)), []).append(group.GetXMLLabel())
-    ours = ["Method", "IntegrationForm", "OpacityModel", "Ordering", "ABufferMemoryBudget",
-            "CellScalarsToPoints", "LastOrderingUsed", "LastFrameFellBack", "NumberOfTetrahedra",
+    ours = ["Method", "BlendMode", "AverageIPScalarRange", "IntegrationForm", "OpacityModel",
+            "Ordering", "ABufferMemoryBudget", "CellScalarsToPoints", "LastOrderingUsed", "LastFrameFellBack", "NumberOfTetrahedra",
             "LastNumberOfCellsInCycles", "LastSortTime", "LastDecomposeTime", "LastDrawTime",
             "LastRenderTime"]
     check(groups.get("SelectMapper") == [GROUP], "Select Mapper is in ParaView's group '%s'" % GROUP)
@@ -101,9 +101,11 @@ def panel():
     # --- visibility hints: one per property, where it acts ---------------------
     check(decorators(proxy.GetProperty("IntegrationForm")) == [("Method", "0")],
           "Integration Form shown for Method = Classic (0) only")
+    check(decorators(proxy.GetProperty("AverageIPScalarRange")) == [("BlendMode", "3")],
+          "Average IP Scalar Range shown for Blend Mode = Average Intensity (3) only")
     check(decorators(proxy.GetProperty("ABufferMemoryBudget")) == [("Ordering", "0 3")],
           "A-buffer budget shown for Automatic and Order Independent only")
-    for name in ("Method", "OpacityModel", "Ordering", "CellScalarsToPoints"):
+    for name in ("Method", "BlendMode", "OpacityModel", "Ordering", "CellScalarsToPoints"):
         check(decorators(proxy.GetProperty(name)) == [], "%s shown for both methods" % name)
     for name in ours:
         p = proxy.GetProperty(name)
