@@ -90,9 +90,9 @@ def panel():
         for j in range(group.GetNumberOfProperties()):
             groups.setdefault(proxy.GetPropertyName(group.GetProperty(j)), []).append(group.GetXMLLabel())
     ours = ["Method", "BlendMode", "AverageIPScalarRange", "IntegrationForm", "OpacityModel",
-            "Ordering", "ABufferMemoryBudget", "CellScalarsToPoints", "LastOrderingUsed", "LastFrameFellBack", "NumberOfTetrahedra",
-            "LastNumberOfCellsInCycles", "LastSortTime", "LastDecomposeTime", "LastDrawTime",
-            "LastRenderTime"]
+            "Ordering", "ABufferMemoryBudget", "CellScalarsToPoints", "LastOrderingUsed",
+            "LastFrameFellBack", "NumberOfTetrahedra", "LastNumberOfCellsInCycles", "LastSortTime",
+            "LastDecomposeTime", "LastDrawTime", "LastRenderTime"]
     check(groups.get("SelectMapper") == [GROUP], "Select Mapper is in ParaView's group '%s'" % GROUP)
     for name in ours:
         check(groups.get(name) == [GROUP], "%s in a group labelled '%s' (got %s)"
