@@ -1,6 +1,7 @@
 // The pixel ray's segment through one tetrahedron, shared by the fragment
 // shaders that draw the exact method's primitives (pt::ExactPass): the
-// intensity modes' (ptIntensityFS.glsl). Substituted for //PT::CellRay::Dec.
+// exact method's (ptExactFS.glsl) and the intensity modes'
+// (ptIntensityFS.glsl). ExactPass::Begin substitutes it for //PT::CellRay::Dec.
 //
 // The fragment's ray comes from its pixel centre alone (not from where the
 // primitive drawn lies), so any primitive covering the pixel serves: the
@@ -49,9 +50,12 @@ vec4 CellTexel(int cell, int k)
 }
 
 // The segment of this fragment's pixel ray in `cell`: its scalars at the
-// front and the back (the GPU's mapped scalars) and its world length;
+// front and the back (the GPU's mapped scalars), its world length, and the
+// depth of its back end along viewDirection from the mesh centre's plane
+// (the A-buffer sorts a pixel's segments by it: cells do not overlap);
 // false when the ray misses the cell or the segment is empty.
-bool CellSegment(int cell, out float sFront, out float sBack, out float segmentLength)
+bool CellSegment(int cell, out float sFront, out float sBack, out float segmentLength,
+  out float exitDepth)
 {
   vec2 ndcXY = 2.0 * gl_FragCoord.xy / viewport.zw - 1.0;
   vec3 dir = (parallelProjection != 0) ? viewDirection
@@ -104,5 +108,6 @@ bool CellSegment(int cell, out float sFront, out float sBack, out float segmentL
   sFront = dot(gradient.xyz, o + tEnter * dir) + gradient.w;
   sBack = dot(gradient.xyz, o + tExit * dir) + gradient.w;
   segmentLength = tExit - tEnter;
+  exitDepth = dot(viewDirection, oFromCenter + tExit * dir);
   return true;
 }

@@ -16,53 +16,15 @@
 // sub-intervals of optical depth at most 1.
 flat in int vCell;
 
-// 6 texels per cell: 4 planes, gradient, centroid; cellsPerChunk cells a
-// buffer (one buffer holds at most the driver's limit of texels).
-uniform samplerBuffer tetData0;
-uniform samplerBuffer tetData1;
-uniform samplerBuffer tetData2;
-uniform samplerBuffer tetData3;
-uniform int cellsPerChunk;
+// The pixel ray's segment through the cell: CellSegment (ptCellRayFS.glsl).
+//PT::CellRay::Dec
 uniform samplerBuffer tfScalars;   // control points (union of colour and opacity)
 uniform samplerBuffer tfValues;    // r, g, b, opacity at each control point
 uniform int tfCount;
 uniform float unitDistance;
 uniform int opacityModel;          // 0: tau = -ln(1 - a)/d, 1: tau = a/d
 uniform float maximumOpacity;
-uniform sampler2D sceneDepth;      // opaque geometry's depth, window sized
-uniform mat4 clipToWorld;
-// Everything about the camera relative to the mesh centre, so that an eye
-// far from a small mesh loses no digits (the products are made in double on
-// the CPU, ptExactPass.cxx):
-uniform mat3 pixelOrigin;          // (NDC x, y, 1) -> where the pixel's ray crosses the
-                                   // plane through the mesh centre normal to viewDirection
-uniform mat3 pixelDirection;       // (NDC x, y, 1) -> the ray's direction (perspective)
-uniform vec4 viewport;             // x, y, width, height of the renderer
-uniform vec3 viewDirection;        // direction of projection, unit
-uniform int parallelProjection;
-uniform float nearOffset;          // the clipping planes' distances along viewDirection
-uniform float farOffset;           // from the mesh centre's plane (negative: in front)
 //PT::Output::Dec
-
-// Texel k (0 to 5) of a cell.
-vec4 CellTexel(int cell, int k)
-{
-  int chunk = cell / cellsPerChunk;
-  int texel = 6 * (cell - chunk * cellsPerChunk) + k;
-  if (chunk == 0)
-  {
-    return texelFetch(tetData0, texel);
-  }
-  if (chunk == 1)
-  {
-    return texelFetch(tetData1, texel);
-  }
-  if (chunk == 2)
-  {
-    return texelFetch(tetData2, texel);
-  }
-  return texelFetch(tetData3, texel);
-}
 
 // -ln(1 - a), a in [0, 1): a series for small a, where 1 - a would lose a's digits.
 float MinusLog1m(float a)
@@ -202,61 +164,11 @@ vec4 EvaluateIn(int k, float s)
 
 void main()
 {
-  int cell = vCell;
-  vec2 ndcXY = 2.0 * gl_FragCoord.xy / viewport.zw - 1.0;
-  vec3 dir = (parallelProjection != 0) ? viewDirection
-                                        : normalize(pixelDirection * vec3(ndcXY, 1.0));
-  vec3 origin = pixelOrigin * vec3(ndcXY, 1.0);
-  // Positions are taken relative to the cell's centroid c, which its planes
-  // and gradient are relative to, and distances along the ray from the
-  // ray's point o nearest c: all small numbers that keep thin cells' digits.
-  vec3 c = CellTexel(cell, 5).xyz;
-  vec3 q = origin - c;
-  vec3 o = q - dot(q, dir) * dir; // o - c
-
-  // Inside the cell every plane's signed distance is negative.
-  float tEnter = -3.0e38;
-  float tExit = 3.0e38;
-  for (int k = 0; k < 4; ++k)
-  {
-    vec4 plane = CellTexel(cell, k);
-    float nd = dot(plane.xyz, dir);
-    float dist = dot(plane.xyz, o) + plane.w;
-    if (nd > 0.0)
-    {
-      tExit = min(tExit, -dist / nd);
-    }
-    else if (nd < 0.0)
-    {
-      tEnter = max(tEnter, -dist / nd);
-    }
-    else if (dist > 0.0)
-    {
-      discard; // parallel to a face, outside it
-    }
-  }
-  // Nothing outside the clipping range is seen (README, "the exact image").
-  // Depths along viewDirection are taken from the mesh centre's plane.
-  vec3 oFromCenter = c + o;
-  float depthRate = dot(viewDirection, dir); // > 0: depth gained per unit along the ray
-  tEnter = max(tEnter, (nearOffset - dot(viewDirection, oFromCenter)) / depthRate);
-  tExit = min(tExit, (farOffset - dot(viewDirection, oFromCenter)) / depthRate);
-  // An opaque surface ends the segment.
-  float opaque = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
-  if (opaque < 1.0)
-  {
-    vec4 w = clipToWorld * vec4(ndcXY, 2.0 * opaque - 1.0, 1.0);
-    tExit = min(tExit, dot((w.xyz / w.w - c) - o, dir));
-  }
-  if (tEnter >= tExit)
+  float sFront, sBack, length, exitDepth;
+  if (!CellSegment(vCell, sFront, sBack, length, exitDepth))
   {
     discard;
   }
-
-  vec4 gradient = CellTexel(cell, 4);
-  float sFront = dot(gradient.xyz, o + tEnter * dir) + gradient.w;
-  float sBack = dot(gradient.xyz, o + tExit * dir) + gradient.w;
-  float length = tExit - tEnter;
   // Walk the pieces from front to back, one search for the first interval;
   // after that the control points come in order.
   vec3 C = vec3(0.0);
@@ -299,5 +211,5 @@ void main()
     next += increasing ? 1 : -1;
   }
   // The A-buffer sorts a pixel's segments by where they end: cells do not overlap.
-  PT_OUTPUT(vec4(C, 1.0 - T), dot(viewDirection, oFromCenter + tExit * dir));
+  PT_OUTPUT(vec4(C, 1.0 - T), exitDepth);
 }

@@ -66,8 +66,8 @@ float Weighted(float s)
 
 void main()
 {
-  float sFront, sBack, segmentLength;
-  if (!CellSegment(vCell, sFront, sBack, segmentLength))
+  float sFront, sBack, segmentLength, exitDepth;
+  if (!CellSegment(vCell, sFront, sBack, segmentLength, exitDepth))
   {
     discard;
   }
