@@ -7,9 +7,10 @@ MODE is maximum, minimum or average (vtkVolumeMapper's blend modes, with
 the semantics of VTK's GPU ray cast mapper: see vtkPTVolumeMapper's
 SetBlendMode). SCENE is one of TestAccuracy.py's scenes (the same meshes,
 transfer functions and cameras), or:
-  - builtin_nan: the built-in scene with NaN at a few points; cells with a
-    NaN are skipped by the mapper and by the reference, and every pixel of
-    the mapper's float image must be finite;
+  - builtin_nan: the built-in scene with NaN at the highest densities, where
+    the maximum would be; cells with a NaN are skipped by the mapper and by
+    the reference, and every pixel of the mapper's float image must be
+    finite;
   - builtin_inverted: the built-in scene with its opacity mirrored over the
     scalar range (low densities seen, for the minimum);
   - builtin_average_range: average with AverageIPScalarRange [0.2, 0.7],
@@ -179,7 +180,11 @@ def main():
         if ordering != "none" or mapper.GetLastSortTime() != 0.0:
             failures.append("%s: ordering %s, sort time %g (no sort expected)"
                             % (name, ordering, mapper.GetLastSortTime()))
-        if args.scene == "builtin_nan" and mapper.GetNumberOfTransparentCells() == 0:
+        # The NaN cells are skipped: dropped from the mesh where the mapper
+        # does so for every mode (GetNumberOfNonFiniteCells), else not drawn
+        # (counted as transparent).
+        nonfinite = getattr(mapper, "GetNumberOfNonFiniteCells", lambda: 0)()
+        if args.scene == "builtin_nan" and mapper.GetNumberOfTransparentCells() + nonfinite == 0:
             failures.append("%s: no cell skipped for its NaN" % name)
         ta.check(all(math.isfinite(m[k]) for k in ("rmse", "max")), "%s: metrics" % name)
     print("BLEND " + json.dumps(summary))
