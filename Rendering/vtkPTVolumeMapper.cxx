@@ -685,7 +685,11 @@ bool vtkPTVolumeMapper::DrawIntensity(vtkRenderer* ren, pt::FrameState& frame)
   }
   if (impl.Context && impl.Context != renWin)
   {
+    // A mapper shared by two windows: the other context's objects are
+    // released in that context, then this one is current again.
+    impl.Context->MakeCurrent();
     this->ReleaseGraphicsResources(impl.Context);
+    renWin->MakeCurrent();
   }
   impl.Context = renWin;
   if (frame.Size[0] <= 0 || frame.Size[1] <= 0)
