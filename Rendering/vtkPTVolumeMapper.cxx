@@ -10,10 +10,13 @@
 #include "ptRenderTarget.h"
 #include "ptTetrahedralMesh.h"
 
+#include "vtkCellTypes.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -23,6 +26,7 @@
 #include "vtkPTMPVOSort.h"
 #include "vtkPTTetrahedralize.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
@@ -65,6 +69,40 @@ struct vtkPTVolumeMapper::Internals
   std::string LastInputError; // InputError: the message and the state it was said in
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   vtkWindow* Context = nullptr;
+
+  // --- AutoAdjustSampleDistances: the last frame's time per renderer and
+  // volume (a mapper may draw several), as VTK's ray-cast mapper keeps them.
+  struct FrameTime
+  {
+    vtkRenderer* Renderer;
+    vtkVolume* Volume;
+    double Seconds;
+  };
+  std::vector<FrameTime> FrameTimes;
+  double AutoDistance = 1.0; // the auto-adjusted image sample distance
+  double GetFrameTime(vtkRenderer* ren, vtkVolume* vol) const
+  {
+    for (const FrameTime& t : this->FrameTimes)
+    {
+      if (t.Renderer == ren && t.Volume == vol)
+      {
+        return t.Seconds;
+      }
+    }
+    return 0.0;
+  }
+  void SetFrameTime(vtkRenderer* ren, vtkVolume* vol, double seconds)
+  {
+    for (FrameTime& t : this->FrameTimes)
+    {
+      if (t.Renderer == ren && t.Volume == vol)
+      {
+        t.Seconds = seconds;
+        return;
+      }
+    }
+    this->FrameTimes.push_back({ ren, vol, seconds });
+  }
 };
 
 namespace
@@ -220,11 +258,22 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  // The frame's time, against the time allocated to it, picks the next
+  // frame's image sample distance; the input's update is not part of it
+  // (as in VTK's ray-cast mapper).
+  vtkNew<vtkTimerLog> frameTimer;
+  frameTimer->StartTimer();
   impl.Mesh.UpdateWorldPoints(vol->GetMatrix());
 
-  // The frame: the camera's view and the viewport, once (section 2.3).
+  // The frame: the camera's view and the viewport, once (section 2.3), and
+  // the pixel grid it is drawn on (AutoAdjustSampleDistances).
   pt::FrameState frame(ren);
   frame.NumberOfCells = this->NumberOfTetrahedra;
+  const double previousDistance = impl.AutoDistance;
+  frame.ReduceImage(this->ChooseImageSampleDistance(ren, vol));
+  this->LastImageSampleDistance = static_cast<float>(frame.ImageSampleDistance);
+  this->LastImageSize[0] = frame.Size[0];
+  this->LastImageSize[1] = frame.Size[1];
   impl.Classic.SetIntegrationForm(
     this->IntegrationForm == LINEAR ? pt::IntegrationForm::Linear : pt::IntegrationForm::Exponential);
   impl.Exact.SetLinearTau(this->OpacityModel == OPACITY_MODEL_LINEAR_TAU);
@@ -233,10 +282,19 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (this->BlendMode != COMPOSITE_BLEND)
   {
     // Maximum, minimum, average: no visibility order (RenderIntensity).
-    this->RenderIntensity(ren, vol, frame);
+    const bool drawn = this->RenderIntensity(ren, vol, frame);
     total->StopTimer();
+    frameTimer->StopTimer();
     this->LastRenderTime = total->GetElapsedTime();
     this->TimeToDraw = this->LastRenderTime;
+    if (drawn && !this->LastRenderAborted)
+    {
+      impl.SetFrameTime(ren, vol, frameTimer->GetElapsedTime());
+    }
+    else
+    {
+      impl.AutoDistance = previousDistance;
+    }
     return;
   }
 
@@ -261,7 +319,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // time counts to the decompose stage, frame.BatchTime) and drawn into the
   // float buffer, then composited over the window (section 2.6) [draw].
   stage->StartTimer();
-  this->DrawVolume(ren, pass, frame);
+  const bool drawn = this->DrawVolume(ren, pass, frame);
   stage->StopTimer();
   this->LastDecomposeTime += frame.BatchTime;
   this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime;
@@ -269,8 +327,48 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->SetCellCounts(frame.Counts);
 
   total->StopTimer();
+  frameTimer->StopTimer();
   this->LastRenderTime = total->GetElapsedTime();
   this->TimeToDraw = this->LastRenderTime;
+  if (drawn && !this->LastRenderAborted)
+  {
+    impl.SetFrameTime(ren, vol, frameTimer->GetElapsedTime());
+  }
+  else
+  {
+    impl.AutoDistance = previousDistance; // as VTK: an unfinished frame says nothing
+  }
+}
+
+//------------------------------------------------------------------------------
+// AutoAdjustSampleDistances (see the header): the still frames' distance,
+// or VTK's k <- k sqrt(t / a) for interactive ones, kept in AutoDistance
+// (ImageSampleDistance is the user's, for auto-adjustment off).
+float vtkPTVolumeMapper::ChooseImageSampleDistance(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& impl = *this->Impl;
+  // Below 1 frame a second a window asks for a still frame: VTK's
+  // interactor (StillUpdateRate 0.0001), ParaView (0.002), and the
+  // window's own default (0.0001).
+  const double stillBelowRate = 1.0;
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  this->LastRenderInteractive = window && window->GetDesiredUpdateRate() >= stillBelowRate;
+  if (!this->AutoAdjustSampleDistances)
+  {
+    return this->ImageSampleDistance;
+  }
+  const float lo = this->MinimumImageSampleDistance;
+  const float hi = std::max(lo, this->MaximumImageSampleDistance);
+  if (!this->LastRenderInteractive)
+  {
+    impl.AutoDistance = lo;
+    return lo;
+  }
+  const double allocated = vol->GetAllocatedRenderTime();
+  const double last = impl.GetFrameTime(ren, vol); // 0 before the first frame
+  const double distance = allocated > 0.0 ? impl.AutoDistance * std::sqrt(last / allocated) : hi;
+  impl.AutoDistance = std::min<double>(hi, std::max<double>(lo, distance));
+  return static_cast<float>(impl.AutoDistance);
 }
 
 //------------------------------------------------------------------------------
@@ -310,6 +408,7 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   mesh.Tetrahedra = nullptr;
   mesh.ColorsBuiltFrom = 0;
   mesh.WorldBuiltFrom = 0;
+  this->NumberOfNonFiniteCells = 0;
 
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
@@ -365,6 +464,25 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   }
   else
   {
+    // Polygonal data, lines, vertices: nothing has a volume (said here once,
+    // not by the tetrahedralizer on every frame).
+    vtkNew<vtkCellTypes> types;
+    pointSource->GetCellTypes(types);
+    bool anyVolume = false;
+    for (vtkIdType t = 0; t < types->GetNumberOfTypes() && !anyVolume; ++t)
+    {
+      anyVolume = vtkCellTypes::GetDimension(types->GetCellType(t)) == 3;
+    }
+    if (!anyVolume && pointSource->GetNumberOfCells() > 0)
+    {
+      this->InputError(Message() << "The input has no 3-D cells: its "
+                                 << pointSource->GetNumberOfCells()
+                                 << " cells are points, lines or polygons, which have no volume "
+                                    "to render (a "
+                                 << pointSource->GetClassName() << ").",
+        vol);
+      return false;
+    }
     vtkNew<vtkPTTetrahedralize> tetrahedralize;
     tetrahedralize->SetInputData(pointSource);
     tetrahedralize->Update();
@@ -396,6 +514,17 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
     this->InputError(Message() << "Scalars: " << problem << ".", vol);
     mesh.Tetrahedra = nullptr;
     return false;
+  }
+  // Cells touching a NaN or an infinity are dropped (ptTetrahedralMesh.h),
+  // said once for this input.
+  mesh.Tetrahedra = pt::WithoutNonFiniteCells(
+    mesh.Tetrahedra, mesh.Scalars, mesh.TetPoints, this->NumberOfNonFiniteCells);
+  if (this->NumberOfNonFiniteCells > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfNonFiniteCells << " of the "
+                    << this->NumberOfNonFiniteCells + mesh.Tetrahedra->GetNumberOfCells()
+                    << " tetrahedra have a vertex with a non-finite coordinate or scalar (NaN or "
+                       "infinity); they are not drawn.");
   }
 
   mesh.MeshInput = input;
@@ -437,6 +566,59 @@ void vtkPTVolumeMapper::InputError(const std::string& message, vtkVolume* vol)
   }
   this->Impl->LastInputError = said;
   vtkErrorMacro(<< message);
+}
+
+void vtkPTVolumeMapper::SetInputData(vtkDataSet* input)
+{
+  this->SetInputDataInternal(0, input);
+}
+
+int vtkPTVolumeMapper::FillInputPortInformation(int vtkNotUsed(port), vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  // Without an input Render says so once (InputError); the executive would
+  // say it on every update.
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+double* vtkPTVolumeMapper::GetBounds()
+{
+  double* bounds = this->Superclass::GetBounds();
+  vtkDataSet* input = this->GetDataSetInput();
+  if (!input || bounds != this->Bounds ||
+    std::all_of(bounds, bounds + 6, [](double b) { return std::isfinite(b); }))
+  {
+    return bounds;
+  }
+  // Some coordinate is not finite: the box of the finite points.
+  vtkMath::UninitializeBounds(this->Bounds);
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool any = false;
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+      any = true;
+    }
+  }
+  if (any)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Bounds[2 * k] = lo[k];
+      this->Bounds[2 * k + 1] = hi[k];
+    }
+  }
+  return this->Bounds;
 }
 
 vtkPTMPVOSort* vtkPTVolumeMapper::GetMPVOSort()
@@ -522,7 +704,12 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
   }
   if (impl.Context && impl.Context != renWin)
   {
+    // A mapper shared by two windows: the other context's objects are
+    // released in that context (deleting them in this one raised GL errors
+    // every other frame), then this one is current again.
+    impl.Context->MakeCurrent();
     this->ReleaseGraphicsResources(impl.Context);
+    renWin->MakeCurrent();
   }
   impl.Context = renWin;
   if (frame.Size[0] <= 0 || frame.Size[1] <= 0)
@@ -530,7 +717,8 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
     return true;
   }
   // The exact method reads the scene's depth as a texture.
-  if (!impl.Target.Begin(renWin, frame.Size, frame.Origin, this->Method == EXACT, this))
+  if (!impl.Target.Begin(
+        renWin, frame.Size, frame.ViewportSize, frame.Origin, this->Method == EXACT, this))
   {
     return false;
   }
@@ -551,7 +739,7 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
   {
     return ok; // an aborted frame shows none of the volume, not part of it
   }
-  if (!impl.Target.Composite(renWin, frame.Origin, this))
+  if (!impl.Target.Composite(renWin, frame.ViewportSize, frame.Origin, this))
   {
     return false;
   }
@@ -639,7 +827,7 @@ bool vtkPTVolumeMapper::DrawCells(
 // need no visibility order, so the sort stage is skipped; the points are
 // projected as for the exact method [decompose] and its primitives drawn,
 // reduced and resolved [draw].
-void vtkPTVolumeMapper::RenderIntensity(vtkRenderer* ren, vtkVolume*, pt::FrameState& frame)
+bool vtkPTVolumeMapper::RenderIntensity(vtkRenderer* ren, vtkVolume*, pt::FrameState& frame)
 {
   Internals& impl = *this->Impl;
   // [sort]: none. The passes still walk slots, in cell order.
@@ -664,11 +852,12 @@ void vtkPTVolumeMapper::RenderIntensity(vtkRenderer* ren, vtkVolume*, pt::FrameS
   this->LastDecomposeTime = stage->GetElapsedTime();
 
   stage->StartTimer();
-  this->DrawIntensity(ren, frame);
+  const bool drawn = this->DrawIntensity(ren, frame);
   stage->StopTimer();
   this->LastDecomposeTime += frame.BatchTime;
   this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime;
   this->SetCellCounts(frame.Counts);
+  return drawn;
 }
 
 // DrawVolume for the intensity modes: the cells into the intensity pass's
@@ -696,7 +885,7 @@ bool vtkPTVolumeMapper::DrawIntensity(vtkRenderer* ren, pt::FrameState& frame)
   {
     return true;
   }
-  if (!impl.Target.Begin(renWin, frame.Size, frame.Origin, true, this))
+  if (!impl.Target.Begin(renWin, frame.Size, frame.ViewportSize, frame.Origin, true, this))
   {
     return false;
   }
@@ -723,7 +912,7 @@ bool vtkPTVolumeMapper::DrawIntensity(vtkRenderer* ren, pt::FrameState& frame)
   {
     return ok;
   }
-  if (!impl.Target.Composite(renWin, frame.Origin, this))
+  if (!impl.Target.Composite(renWin, frame.ViewportSize, frame.Origin, this))
   {
     return false;
   }
@@ -813,12 +1002,20 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->ABufferMemoryBudget << " MiB, last frame " << this->LastABufferFragments
      << " fragments" << (this->LastFrameFellBack ? ", fell back to cell order" : "") << "\n";
   os << indent << "VisibilitySort: " << this->VisibilitySort << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "Last frame: " << (this->LastRenderInteractive ? "interactive" : "still")
+     << ", image sample distance " << this->LastImageSampleDistance << ", image "
+     << this->LastImageSize[0] << " x " << this->LastImageSize[1] << "\n";
   os << indent << "Last stage times (s): sort " << this->LastSortTime << ", decompose "
      << this->LastDecomposeTime << ", draw " << this->LastDrawTime << ", total "
      << this->LastRenderTime << "\n";
   os << indent << "Tetrahedra: " << this->NumberOfTetrahedra << ", triangles drawn "
      << this->NumberOfTrianglesDrawn << ", behind the eye " << this->NumberOfCellsBehindEye
-     << ", degenerate " << this->NumberOfDegenerateCells << ", transparent "
+     << ", degenerate " << this->NumberOfDegenerateCells << ", non-finite "
+     << this->NumberOfNonFiniteCells << ", transparent "
      << this->NumberOfTransparentCells << ", outside the view " << this->NumberOfCellsOutsideView
      << "\n";
 }
