@@ -90,11 +90,12 @@ def panel():
         group = proxy.GetPropertyGroup(i)
         for j in range(group.GetNumberOfProperties()):
             groups.setdefault(proxy.GetPropertyName(group.GetProperty(j)), []).append(group.GetXMLLabel())
-    ours = ["Method", "IntegrationForm", "OpacityModel", "Ordering", "ABufferMemoryBudget",
-            "CellScalarsToPoints", "AutoAdjustSampleDistances", "ImageSampleDistance",
-            "MinimumImageSampleDistance", "MaximumImageSampleDistance", "LastOrderingUsed",
-            "LastFrameFellBack", "NumberOfTetrahedra", "LastNumberOfCellsInCycles", "LastSortTime",
-            "LastDecomposeTime", "LastDrawTime", "LastRenderTime", "LastImageSampleDistance"]
+    ours = ["Method", "BlendMode", "AverageIPScalarRange", "IntegrationForm", "OpacityModel",
+            "Ordering", "ABufferMemoryBudget", "CellScalarsToPoints", "AutoAdjustSampleDistances",
+            "ImageSampleDistance", "MinimumImageSampleDistance", "MaximumImageSampleDistance",
+            "LastOrderingUsed", "LastFrameFellBack", "NumberOfTetrahedra",
+            "LastNumberOfCellsInCycles", "LastSortTime", "LastDecomposeTime", "LastDrawTime",
+            "LastRenderTime", "LastImageSampleDistance"]
     check(groups.get("SelectMapper") == [GROUP], "Select Mapper is in ParaView's group '%s'" % GROUP)
     for name in ours:
         check(groups.get(name) == [GROUP], "%s in a group labelled '%s' (got %s)"
@@ -103,6 +104,8 @@ def panel():
     # --- visibility hints: one per property, where it acts ---------------------
     check(decorators(proxy.GetProperty("IntegrationForm")) == [("Method", "0")],
           "Integration Form shown for Method = Classic (0) only")
+    check(decorators(proxy.GetProperty("AverageIPScalarRange")) == [("BlendMode", "3")],
+          "Average IP Scalar Range shown for Blend Mode = Average Intensity (3) only")
     check(decorators(proxy.GetProperty("ABufferMemoryBudget")) == [("Ordering", "0 3")],
           "A-buffer budget shown for Automatic and Order Independent only")
     check(decorators(proxy.GetProperty("ImageSampleDistance")) == [("AutoAdjustSampleDistances", "0")],
@@ -110,7 +113,8 @@ def panel():
     for name in ("MinimumImageSampleDistance", "MaximumImageSampleDistance"):
         check(decorators(proxy.GetProperty(name)) == [("AutoAdjustSampleDistances", "1")],
               "%s shown with auto-adjustment on only" % name)
-    for name in ("Method", "OpacityModel", "Ordering", "CellScalarsToPoints", "AutoAdjustSampleDistances"):
+    for name in ("Method", "BlendMode", "OpacityModel", "Ordering", "CellScalarsToPoints",
+                 "AutoAdjustSampleDistances"):
         check(decorators(proxy.GetProperty(name)) == [], "%s shown for both methods" % name)
     for name in ours:
         p = proxy.GetProperty(name)
