@@ -309,7 +309,9 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
     this->UploadTransferFunction(renWin, mesh);
   }
   std::string fragment = this->FragmentShader ? this->FragmentShader : ptExactFS;
-  vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec", ptCellRayFS);
+  vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec",
+    "#define PT_CELL_CHUNKS " + std::to_string(std::max(1, this->NumberOfChunks)) + "\n" +
+      ptCellRayFS);
   vtkShaderProgram* program =
     ABuffer::ReadyProgram(renWin, ptExactVS, fragment.c_str(), abuffer != nullptr);
   if (!program)

@@ -29,9 +29,15 @@ uniform int parallelProjection;
 uniform float nearOffset;          // the clipping planes' distances along viewDirection
 uniform float farOffset;           // from the mesh centre's plane (negative: in front)
 
-// Texel k (0 to 5) of a cell.
+// Texel k (0 to 5) of a cell. PT_CELL_CHUNKS, the number of buffers in
+// use, is defined by ExactPass::Begin: with one (every mesh below the
+// driver's limit) a single fetch, as llvmpipe runs every branch of the
+// chain below for every fragment.
 vec4 CellTexel(int cell, int k)
 {
+#if PT_CELL_CHUNKS == 1
+  return texelFetch(tetData0, 6 * cell + k);
+#else
   int chunk = cell / cellsPerChunk;
   int texel = 6 * (cell - chunk * cellsPerChunk) + k;
   if (chunk == 0)
@@ -47,6 +53,7 @@ vec4 CellTexel(int cell, int k)
     return texelFetch(tetData2, texel);
   }
   return texelFetch(tetData3, texel);
+#endif
 }
 
 // The segment of this fragment's pixel ray in `cell`: its scalars at the
