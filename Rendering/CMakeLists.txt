@@ -37,6 +37,7 @@ set(private_sources
   ptExactPass.cxx
   ptFrameState.cxx
   ptMeshCache.cxx
+  ptOrderCheck.cxx
   ptRenderTarget.cxx)
 set(private_headers
   ptABuffer.h
@@ -45,6 +46,7 @@ set(private_headers
   ptExactPass.h
   ptFrameState.h
   ptMeshCache.h
+  ptOrderCheck.h
   ptRenderTarget.h)
 
 # Shaders live in glsl/ and are embedded at build time as C strings.
@@ -57,6 +59,7 @@ set(shader_files
   glsl/ptABufferDec.glsl
   glsl/ptABufferFS.glsl
   glsl/ptABufferResolveCS.glsl
+  glsl/ptOrderCheckFS.glsl
   glsl/ptFullScreenVS.glsl)
 set(shader_sources)
 set(shader_headers)

@@ -1,5 +1,7 @@
 #include "ptABuffer.h"
 
+#include "ptOrderCheck.h"
+
 #include "vtkObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -30,12 +32,54 @@ vtkShaderProgram* ABuffer::ReadyProgram(
     vtkShaderProgram::Substitute(fs, "//PT::Output::Dec", ptABufferFS);
     vtkShaderProgram::Substitute(fs, "//PT::ABuffer::Dec", ptABufferDec);
   }
+  else if (const OrderCheck* check = OrderCheck::GetActive())
+  {
+    check->BindOutput(vs, fs); // blend, and check the order (ptOrderCheck.h)
+  }
   else
   {
-    vtkShaderProgram::Substitute(
-      fs, "//PT::Output::Dec", "//VTK::Output::Dec\n#define PT_OUTPUT(c, key) gl_FragData[0] = c");
+    vtkShaderProgram::Substitute(fs, "//PT::Output::Dec",
+      "//VTK::Output::Dec\n#define PT_OUTPUT(c, key, entry, exit) gl_FragData[0] = c");
   }
   return renWin->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+}
+
+//------------------------------------------------------------------------------
+// An overflow is remembered with what decides the fragment count but the
+// view: the fragments follow the camera (a zoom out can make them fit), so
+// the A-buffer is tried again every RetryInterval-th frame.
+bool ABuffer::ShouldTry(std::uint64_t mesh, std::uint64_t colors, int width, int height, int budgetMiB)
+{
+  Overflow& o = this->LastOverflow;
+  if (!o.Valid || o.Mesh != mesh || o.Colors != colors || o.Size[0] != width || o.Size[1] != height ||
+    o.Budget != budgetMiB)
+  {
+    o.Valid = false;
+    return true;
+  }
+  if (++o.FramesSince >= RetryInterval)
+  {
+    o.FramesSince = 0;
+    return true;
+  }
+  return false;
+}
+
+void ABuffer::NoteOverflow(std::uint64_t mesh, std::uint64_t colors, int width, int height, int budgetMiB)
+{
+  Overflow& o = this->LastOverflow;
+  o.Valid = true;
+  o.Mesh = mesh;
+  o.Colors = colors;
+  o.Size[0] = width;
+  o.Size[1] = height;
+  o.Budget = budgetMiB;
+  o.FramesSince = 0;
+}
+
+void ABuffer::ForgetOverflow()
+{
+  this->LastOverflow.Valid = false;
 }
 
 std::size_t ABuffer::BudgetNodes(int budgetMiB)

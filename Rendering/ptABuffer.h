@@ -18,6 +18,7 @@
 #include "vtk_glew.h"
 
 #include <cstddef>
+#include <cstdint>
 
 class vtkObject;
 class vtkOpenGLRenderWindow;
@@ -35,8 +36,10 @@ public:
 
   /**
    * The program of a pass's shaders, bound, with the fragment shader's
-   * PT_OUTPUT bound to blending into the colour buffer, or to appending to
-   * the A-buffer (which needs GLSL 4.30); nullptr when it does not build.
+   * PT_OUTPUT(colour, key, entry, exit) bound to appending to the A-buffer
+   * (abuffer; needs GLSL 4.30), else to blending into the colour buffer,
+   * and checking the order too while an OrderCheck is begun
+   * (ptOrderCheck.h); nullptr when it does not build.
    */
   static vtkShaderProgram* ReadyProgram(
     vtkOpenGLRenderWindow* renWin, const char* vertex, const char* fragment, bool abuffer);
@@ -67,9 +70,38 @@ public:
   /// The fragments the last Resolve found (whether they fitted or not).
   std::size_t GetFragments() const { return this->Fragments; }
 
+  /**
+   * After an overflow (Outcome::FallBack) the next frames of the same mesh
+   * and transfer function (ids such as their build times: transparent cells
+   * draw no fragment), target size and budget do not try the
+   * lists again: they would overflow again, and each try costs a drawing
+   * through the lists (2 to 3 times a drawing in cell order) before the
+   * frame is drawn again in cell order. The fragment count follows the view
+   * too, which is not part of that key, so every RetryInterval-th such
+   * frame tries again: at most one wasted drawing in 32 frames (under 10%
+   * of their time), and a view that fits again (a zoom out) gets the lists
+   * back within 32 frames. ShouldTry says whether this frame tries;
+   * NoteOverflow remembers an overflow, ForgetOverflow a success.
+   */
+  bool ShouldTry(std::uint64_t mesh, std::uint64_t colors, int width, int height, int budgetMiB);
+  void NoteOverflow(std::uint64_t mesh, std::uint64_t colors, int width, int height, int budgetMiB);
+  void ForgetOverflow();
+  static constexpr int RetryInterval = 32;
+
   void ReleaseGraphicsResources();
 
 private:
+  struct Overflow
+  {
+    bool Valid = false;
+    std::uint64_t Mesh = 0;
+    std::uint64_t Colors = 0;
+    int Size[2] = { 0, 0 };
+    int Budget = 0;
+    int FramesSince = 0;
+  };
+  Overflow LastOverflow;
+
   static std::size_t BudgetNodes(int budgetMiB);
   bool BuildResolveProgram(vtkObject* owner);
 

@@ -3,9 +3,11 @@
 #include "ptABuffer.h"
 #include "ptFrameState.h"
 #include "ptMeshCache.h"
+#include "ptOrderCheck.h"
 #include "ptTetraClassification.h"
 #include "ptThickPoint.h"
 
+#include "vtkCamera.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -31,6 +33,9 @@ constexpr int FloatsPerVertex = 7;
 // 4 triangle slots; unused slots are collapsed onto one vertex.
 constexpr int VerticesPerTetrahedron = 5;
 constexpr int IndicesPerTetrahedron = 12;
+// Checked frames only (ptOrderCheck.h): per vertex the cell's front and back
+// depth, 2 floats, 40 bytes a cell more.
+constexpr int DepthFloatsPerVertex = 2;
 }
 
 ClassicPass::ClassicPass() = default;
@@ -49,13 +54,19 @@ void ClassicPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
   this->NDC.resize(3 * static_cast<std::size_t>(numPoints));
   this->InFront.resize(static_cast<std::size_t>(numPoints));
   this->Outcode.resize(static_cast<std::size_t>(numPoints));
+  this->Depth.resize(static_cast<std::size_t>(numPoints));
   const bool parallel = eye[3] == 0.0;
+  // Linear depth: the distance along the view direction from the camera.
+  frame.Camera->GetPosition(this->CameraPosition);
+  frame.Camera->GetDirectionOfProjection(this->ViewDirection);
+  this->Parallel = parallel;
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
       const double w = view.Project(&mesh.World[3 * i], &this->NDC[3 * i]);
       this->InFront[i] = parallel || w > 0.0;
       this->Outcode[i] = view.Outcode(&mesh.World[3 * i]);
+      this->Depth[i] = static_cast<float>(this->LinearDepth(&mesh.World[3 * i]));
     }
   });
 }
@@ -77,6 +88,13 @@ vtkShaderProgram* ClassicPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCa
   if (!program)
   {
     vtkErrorWithObjectMacro(owner, "Could not compile the projected-tetrahedra shaders.");
+    return nullptr;
+  }
+  // The order check reads the cells' front and back depths.
+  this->Checking = !abuffer && OrderCheck::GetActive() && program->IsAttributeUsed("frontBack");
+  if (this->Checking)
+  {
+    program->SetUniformi("parallelProjection", this->Parallel ? 1 : 0);
   }
   return program;
 }
@@ -94,6 +112,8 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   const std::size_t batch = static_cast<std::size_t>(last - first);
   this->Vertices.resize(batch * VerticesPerTetrahedron * FloatsPerVertex);
   this->Indices.resize(batch * IndicesPerTetrahedron);
+  const bool checking = this->Checking;
+  this->FrontBack.resize(checking ? batch * VerticesPerTetrahedron * DepthFloatsPerVertex : 0);
 
   std::atomic<vtkIdType> triangles(0), behindEye(0), degenerate(0), transparent(0), outside(0);
   const IntegrationForm form = this->Form;
@@ -174,6 +194,17 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         out[5] = mesh.PointColor[3 * p + 2];
         out[6] = 0.0f;
       }
+      float* depths =
+        checking ? &this->FrontBack[local * VerticesPerTetrahedron * DepthFloatsPerVertex] : nullptr;
+      if (checking)
+      {
+        // Silhouette vertices: zero thickness, front and back alike.
+        for (int v = 0; v < 4; ++v)
+        {
+          depths[2 * v] = depths[2 * v + 1] = this->ScreenLinear(this->Depth[pts[v]]);
+        }
+        depths[2 * ThickVertex] = depths[2 * ThickVertex + 1] = depths[0];
+      }
 
       float* thick = vert + ThickVertex * FloatsPerVertex;
       double alpha = 0.0;
@@ -194,6 +225,11 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         thick[4] = static_cast<float>(c[1]);
         thick[5] = static_cast<float>(c[2]);
         thick[6] = static_cast<float>(alpha);
+        if (checking)
+        {
+          depths[2 * ThickVertex] = this->ScreenLinear(this->LinearDepth(projected.Front));
+          depths[2 * ThickVertex + 1] = this->ScreenLinear(this->LinearDepth(projected.Back));
+        }
         if (!(alpha > 0.0))
         {
           // Opacity is zero at every vertex: the cell cannot change the image.
@@ -250,7 +286,24 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   return !this->Indices.empty();
 }
 
-// One batch of triangles, uploaded to VBO and IBO and drawn.
+// Linear depth of a world point: along the view direction from the camera.
+double ClassicPass::LinearDepth(const double world[3]) const
+{
+  return (world[0] - this->CameraPosition[0]) * this->ViewDirection[0] +
+    (world[1] - this->CameraPosition[1]) * this->ViewDirection[1] +
+    (world[2] - this->CameraPosition[2]) * this->ViewDirection[2];
+}
+
+// What is linear in screen space on a plane: 1/depth under perspective
+// (positive: cells reaching behind the eye are not drawn), depth under
+// parallel projection.
+float ClassicPass::ScreenLinear(double depth) const
+{
+  return static_cast<float>(this->Parallel ? depth : 1.0 / depth);
+}
+
+// One batch of triangles, uploaded to VBO and IBO (and DepthVBO when
+// checking) and drawn.
 void ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer)
 {
   this->VAO->Bind();
@@ -264,7 +317,17 @@ void ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer)
     this->VAO->AddAttributeArray(program, this->VBO, "ndcPosition", 0, stride, VTK_FLOAT, 3, false);
     this->VAO->AddAttributeArray(
       program, this->VBO, "colorAlpha", 3 * sizeof(float), stride, VTK_FLOAT, 4, false);
+    if (this->Checking)
+    {
+      this->DepthVBO->Upload(this->FrontBack, vtkOpenGLBufferObject::ArrayBuffer);
+      this->VAO->AddAttributeArray(program, this->DepthVBO, "frontBack", 0,
+        DepthFloatsPerVertex * sizeof(float), VTK_FLOAT, DepthFloatsPerVertex, false);
+    }
     this->AttributesBoundFor = program;
+  }
+  else if (this->Checking)
+  {
+    this->DepthVBO->Upload(this->FrontBack, vtkOpenGLBufferObject::ArrayBuffer);
   }
   if (abuffer)
   {
@@ -280,6 +343,7 @@ void ClassicPass::ReleaseGraphicsResources(vtkWindow*)
 {
   this->VBO->ReleaseGraphicsResources();
   this->IBO->ReleaseGraphicsResources();
+  this->DepthVBO->ReleaseGraphicsResources();
   this->VAO->ReleaseGraphicsResources();
   this->AttributesBoundFor = nullptr;
 }

@@ -47,17 +47,26 @@ public:
 
 private:
   IntegrationForm Form = IntegrationForm::Exponential;
+  double LinearDepth(const double world[3]) const;
+  float ScreenLinear(double depth) const;
 
   // Per frame, per point (ProjectPoints).
   std::vector<double> NDC;            // view coordinates
   std::vector<unsigned char> InFront; // in front of the eye plane
   std::vector<unsigned char> Outcode; // frustum planes it lies outside of
+  std::vector<float> Depth;           // linear depth, for the order check
+  double CameraPosition[3] = { 0, 0, 0 };
+  double ViewDirection[3] = { 0, 0, -1 };
+  bool Parallel = false;
+  bool Checking = false; // this drawing checks the order (ptOrderCheck.h)
   // One batch of triangles (CellsPerBatch cells).
   std::vector<float> Vertices;
   std::vector<std::uint32_t> Indices;
+  std::vector<float> FrontBack; // checking: front and back depth per vertex
 
   vtkNew<vtkOpenGLBufferObject> VBO;
   vtkNew<vtkOpenGLBufferObject> IBO;
+  vtkNew<vtkOpenGLBufferObject> DepthVBO;
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   vtkShaderProgram* AttributesBoundFor = nullptr;
 };

@@ -5,6 +5,7 @@
 #include "ptExactPass.h"
 #include "ptFrameState.h"
 #include "ptMeshCache.h"
+#include "ptOrderCheck.h"
 #include "ptRenderTarget.h"
 #include "ptTetrahedralMesh.h"
 
@@ -37,7 +38,8 @@
 // The mapper composes the stages of a frame (see Render); each GL pass is a
 // class of its own: the float render target (ptRenderTarget), the classic
 // and the exact method's cells in batches (ptClassicPass, ptExactPass, on
-// ptCellPass) and the A-buffer (ptABuffer). The frame's view, viewport,
+// ptCellPass), the A-buffer (ptABuffer) and the order check that tells
+// automatic ordering when it needs no A-buffer (ptOrderCheck). The frame's view, viewport,
 // order and counts are computed once (ptFrameState).
 struct vtkPTVolumeMapper::Internals
 {
@@ -53,6 +55,7 @@ struct vtkPTVolumeMapper::Internals
   pt::ClassicPass Classic;
   pt::ExactPass Exact;
   pt::ABuffer ABuffer;
+  pt::OrderCheck OrderCheck;
   bool WarnedNoABuffer = false;
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   vtkWindow* Context = nullptr;
@@ -469,9 +472,18 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
 }
 
 //------------------------------------------------------------------------------
-// The frame's cells into the bound float buffer: through the A-buffer when
-// the frame is order independent, else (or when the A-buffer cannot hold
-// them) in visibility order.
+// The frame's cells into the bound float buffer, in stages:
+//  1. automatic ordering on a mesh where no cell order is known right
+//     (frame.OrderIndependent): the MPVO(NC) order drawn with the order
+//     check (ptOrderCheck.h), where the context makes it sound; a frame
+//     without a violation is done, exact;
+//  2. the order-independent frame, or a checked one with violations: the
+//     A-buffer, unless it overflowed for this mesh and size lately
+//     (ABuffer::ShouldTry);
+//  3. cell order, when the A-buffer did not draw the frame (and no checked
+//     image is already there).
+// Any other frame is drawn in the order SortCells chose.
+// LastOrderingUsed ends as the ordering that drew the frame.
 bool vtkPTVolumeMapper::DrawCells(
   vtkOpenGLRenderWindow* renWin, pt::CellPass& pass, pt::FrameState& frame)
 {
@@ -484,8 +496,12 @@ bool vtkPTVolumeMapper::DrawCells(
         return this->ContinueFrame(renWin, program, fraction);
       });
   };
+  // What draws when the A-buffer does not: the sort's order.
+  const int cellOrdering = this->VisibilitySort ? ORDERING_CUSTOM : ORDERING_MPVO;
   bool ok = true;
   this->LastFrameFellBack = false;
+  this->LastOrderVerified = false;
+  this->LastNumberOfOrderViolations = 0;
   // The A-buffer needs OpenGL 4.3 (shader storage buffers, compute
   // shaders); without it the frame is drawn in MPVO order.
   if (frame.OrderIndependent && !GLEW_VERSION_4_3)
@@ -496,20 +512,50 @@ bool vtkPTVolumeMapper::DrawCells(
         "less, so cells are drawn in MPVO order.");
       impl.WarnedNoABuffer = true;
     }
-    this->LastOrderingUsed = ORDERING_MPVO;
+    this->LastOrderingUsed = cellOrdering;
     frame.OrderIndependent = false;
   }
-  // The A-buffer; a second try when the lists outgrew their storage but
+  if (!frame.OrderIndependent)
+  {
+    // The order SortCells chose (LastOrderingUsed says which).
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    return draw(nullptr);
+  }
+
+  // 1. Automatic: the cell order, verified in the same pass.
+  bool checkedImage = false;
+  if (this->Ordering == ORDERING_AUTOMATIC &&
+    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee()))
+  {
+    ok = draw(nullptr);
+    this->LastNumberOfOrderViolations = static_cast<vtkIdType>(impl.OrderCheck.Finish());
+    this->LastOrderingUsed = cellOrdering;
+    if (!ok || this->LastRenderAborted || this->LastNumberOfOrderViolations == 0)
+    {
+      this->LastOrderVerified = ok && !this->LastRenderAborted;
+      return ok;
+    }
+    checkedImage = true;
+  }
+
+  // 2. The A-buffer; a second try when the lists outgrew their storage but
   // the budget allows more.
+  const std::uint64_t meshStamp = impl.Mesh.MeshBuiltFrom;
+  const std::uint64_t colorStamp = impl.Mesh.ColorsBuiltFrom;
+  const bool tryLists = impl.ABuffer.ShouldTry(
+    meshStamp, colorStamp, frame.Size[0], frame.Size[1], this->ABufferMemoryBudget);
   bool resolved = false;
-  for (int attempt = 0; frame.OrderIndependent && !resolved && !this->LastFrameFellBack &&
-       !this->LastRenderAborted && attempt < 2;
-       ++attempt)
+  bool overflowed = false;
+  if (tryLists && checkedImage)
+  {
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
+  for (int attempt = 0;
+       tryLists && !resolved && !overflowed && !this->LastRenderAborted && attempt < 2; ++attempt)
   {
     if (!impl.ABuffer.Begin(frame.Size[0], frame.Size[1], this->ABufferMemoryBudget,
           static_cast<std::size_t>(this->LastABufferFragments)))
     {
-      this->LastFrameFellBack = true;
       break;
     }
     ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -521,19 +567,31 @@ bool vtkPTVolumeMapper::DrawCells(
         impl.ABuffer.Resolve(renWin, impl.Target.GetColor(), this->ABufferMemoryBudget, this);
       this->LastABufferFragments = static_cast<vtkIdType>(impl.ABuffer.GetFragments());
       resolved = outcome == pt::ABuffer::Outcome::Resolved;
-      if (outcome == pt::ABuffer::Outcome::FallBack)
-      {
-        this->LastFrameFellBack = true;
-      }
+      overflowed = outcome == pt::ABuffer::Outcome::FallBack;
     }
   }
-  if (frame.OrderIndependent && !resolved && !this->LastRenderAborted)
+  if (resolved)
   {
-    this->LastFrameFellBack = true;
+    impl.ABuffer.ForgetOverflow();
+    this->LastOrderingUsed = ORDERING_ORDER_INDEPENDENT;
+    return ok;
   }
-  if ((this->LastFrameFellBack || !frame.OrderIndependent) && !this->LastRenderAborted)
+  if (overflowed)
   {
-    // Cell order (also the fallback when the A-buffer overflowed).
+    impl.ABuffer.NoteOverflow(
+      meshStamp, colorStamp, frame.Size[0], frame.Size[1], this->ABufferMemoryBudget);
+  }
+  if (this->LastRenderAborted)
+  {
+    return ok;
+  }
+
+  // 3. Cell order instead of the A-buffer (which overflowed, now or lately,
+  // or failed): the checked image when it is still there.
+  this->LastFrameFellBack = true;
+  this->LastOrderingUsed = cellOrdering;
+  if (!checkedImage || tryLists)
+  {
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
     ok = draw(nullptr);
   }
@@ -584,6 +642,7 @@ void vtkPTVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.Classic.ReleaseGraphicsResources(window);
   impl.Exact.ReleaseGraphicsResources(window);
   impl.ABuffer.ReleaseGraphicsResources();
+  impl.OrderCheck.ReleaseGraphicsResources();
   impl.Target.ReleaseGraphicsResources(window);
   impl.Context = nullptr;
 }
@@ -610,6 +669,9 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Ordering: " << GetOrderingName(this->Ordering) << " (last frame "
      << GetOrderingName(this->LastOrderingUsed) << ", " << this->LastNumberOfCellsInCycles
      << " cells in cycles)\n";
+  os << indent << "Order check: last frame "
+     << (this->LastOrderVerified ? "verified" : "not verified") << ", "
+     << this->LastNumberOfOrderViolations << " violations\n";
   os << indent << "A-buffer: budget "
      << this->ABufferMemoryBudget << " MiB, last frame " << this->LastABufferFragments
      << " fragments" << (this->LastFrameFellBack ? ", fell back to cell order" : "") << "\n";

@@ -150,9 +150,16 @@ public:
 
   /**
    * How cells are put in visibility order.
-   * ORDERING_AUTOMATIC (default): MPVO (vtkPTMPVOSort); when the mesh is not
-   * convex or the order has cycles, so that no cell order is right
-   * everywhere, the order-independent A-buffer instead.
+   * ORDERING_AUTOMATIC (default): MPVO (vtkPTMPVOSort), exact on a convex
+   * acyclic mesh. When the mesh is not convex or the order has cycles (no
+   * cell order is known right everywhere), the MPVONC order is drawn with a
+   * per-pixel check in the same pass that every fragment lies in front of
+   * all those its pixel composited before it (GetLastOrderVerified); only a
+   * frame where the check counts a violation is drawn again through the
+   * order-independent A-buffer. The check needs OpenGL 4.3 and a context
+   * that runs a pixel's fragments in primitive order
+   * (GL_ARB_fragment_shader_interlock, or Mesa's llvmpipe); elsewhere such
+   * a mesh goes through the A-buffer every frame.
    * GetLastOrderingUsed() says which one drew the last frame.
    * ORDERING_CENTROID: centroid distance (vtkPTCellCentroidSort), fast and
    * approximate. ORDERING_MPVO: Williams' MPVO, exact for convex acyclic
@@ -161,7 +168,10 @@ public:
    * the paper mentions in section 2), each list sorted by depth and
    * composited front to back; right for any mesh. Needs OpenGL 4.3. The
    * lists live in at most ABufferMemoryBudget MiB; a frame that needs more
-   * is drawn again in MPVO order, with a warning (GetLastFrameFellBack()).
+   * is drawn again in MPVO order, with a warning (GetLastFrameFellBack()),
+   * and the next frames of the same mesh, transfer function, size and
+   * budget go straight to MPVO order, trying the A-buffer again every 32nd
+   * frame (the fragment count follows the view).
    */
   enum Orderings
   {
@@ -182,6 +192,13 @@ public:
   vtkGetMacro(LastOrderingUsed, int);
   /// Cells in visibility cycles found by the last MPVO traversal.
   vtkGetMacro(LastNumberOfCellsInCycles, vtkIdType);
+  /**
+   * True when automatic ordering drew the last frame in MPVO order and the
+   * order check found it right at every pixel (no A-buffer needed).
+   */
+  bool GetLastOrderVerified() const { return this->LastOrderVerified; }
+  /// Fragments the last frame's order check found behind what their pixel had composited.
+  vtkIdType GetLastNumberOfOrderViolations() const { return this->LastNumberOfOrderViolations; }
 
   /**
    * A visibility sort of your own (any vtkVisibilitySort: VTK's
@@ -201,7 +218,7 @@ public:
   vtkGetMacro(ABufferMemoryBudget, int);
   /// Fragments stored by the last order-independent frame.
   vtkIdType GetLastABufferFragments() const { return this->LastABufferFragments; }
-  /// True when the last order-independent frame exceeded the budget and was drawn in cell order.
+  /// True when the last frame meant for the A-buffer was drawn in cell order (see above).
   bool GetLastFrameFellBack() const { return this->LastFrameFellBack; }
 
   /**
@@ -305,6 +322,8 @@ protected:
   int ABufferMemoryBudget = 512;
   vtkIdType LastABufferFragments = 0;
   bool LastFrameFellBack = false;
+  bool LastOrderVerified = false;
+  vtkIdType LastNumberOfOrderViolations = 0;
   vtkVisibilitySort* VisibilitySort = nullptr;
 
   double LastSortTime = 0;

@@ -1,8 +1,9 @@
 // The order-independent mode: instead of blending in cell order, every
 // fragment is appended to its pixel's list (the A-buffer the paper mentions
 // in section 2), sorted per pixel and composited by ptABufferResolveCS.
-// Included into a fragment shader in place of its output: PT_OUTPUT(c, key)
-// stores premultiplied colour c with sort key `key` (larger is farther).
+// Included into a fragment shader in place of its output: PT_OUTPUT(c, key,
+// entry, exit) stores premultiplied colour c with sort key `key` (larger is
+// farther); the depths are for the order check (ptOrderCheckFS.glsl).
 layout(early_fragment_tests) in;
 
 //PT::ABuffer::Dec
@@ -31,4 +32,4 @@ void StoreFragment(vec4 color, float key)
   nodes[index].key = key;
   nodes[index].next = atomicExchange(heads[head], index);
 }
-#define PT_OUTPUT(c, key) StoreFragment(c, key)
+#define PT_OUTPUT(c, key, entry, exit) StoreFragment(c, key)

@@ -264,6 +264,8 @@ void main()
     vA = vB;
     next += increasing ? 1 : -1;
   }
-  // The A-buffer sorts a pixel's segments by where they end: cells do not overlap.
-  PT_OUTPUT(vec4(C, 1.0 - T), dot(viewDirection, oFromEye + tExit * dir));
+  // The A-buffer sorts a pixel's segments by where they end: cells do not
+  // overlap. The order check takes the linear depths of both ends.
+  float exitDepth = dot(viewDirection, oFromEye + tExit * dir);
+  PT_OUTPUT(vec4(C, 1.0 - T), exitDepth, dot(viewDirection, oFromEye + tEnter * dir), exitDepth);
 }

@@ -4,10 +4,14 @@
 // Section 4: opaque geometry drawn before the volume occludes it through the
 // depth test against its depth, blitted from the render window.
 noperspective in vec4 vColorAlpha;
+noperspective in vec2 vFrontBack;
+uniform int parallelProjection;
 //PT::Output::Dec
 
 void main()
 {
   float alpha = clamp(vColorAlpha.a, 0.0, 1.0);
-  PT_OUTPUT(vec4(vColorAlpha.rgb * alpha, alpha), gl_FragCoord.z);
+  // Linear depths of the cell's front and back, for the order check.
+  vec2 depth = (parallelProjection != 0) ? vFrontBack : 1.0 / vFrontBack;
+  PT_OUTPUT(vec4(vColorAlpha.rgb * alpha, alpha), gl_FragCoord.z, depth.x, depth.y);
 }

@@ -166,6 +166,9 @@ std::string MapperMethod::FramesLine(int frames) const
     { "behind_eye", mapper->GetNumberOfCellsBehindEye() },
     { "degenerate", mapper->GetNumberOfDegenerateCells() } };
   line["cells_in_cycles"] = mapper->GetLastNumberOfCellsInCycles();
+  // Automatic ordering's check of the MPVO order, from the last frame.
+  line["order_verified"] = mapper->GetLastOrderVerified();
+  line["order_violations"] = mapper->GetLastNumberOfOrderViolations();
   line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
 }

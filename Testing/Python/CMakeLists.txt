@@ -46,3 +46,12 @@ add_test(NAME PythonPTBeyondTextureLimit
     --beyond-texture-limit)
 set_tests_properties(PythonPTLargeCellIds PythonPTBeyondTextureLimit PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;large" TIMEOUT 600)
+
+# Automatic ordering's verified MPVO order (TestPTVerifiedOrder.py): on
+# constructed meshes where MPVONC is wrong the check finds violations and the
+# A-buffer draws; automatic equals the A-buffer within 1/255 there and on the
+# non-convex meshes of PT_DATA_DIR (skipped when absent), both methods.
+add_test(NAME PythonPTVerifiedOrder
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTVerifiedOrder.py" --data "${PT_DATA_DIR}")
+set_tests_properties(PythonPTVerifiedOrder PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;ordering;rendering" TIMEOUT 900)
