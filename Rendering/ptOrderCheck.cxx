@@ -1,10 +1,14 @@
 #include "ptOrderCheck.h"
 
+#include "ptTransferFunction.h"
+
 #include "vtkShaderProgram.h"
 
 // Shaders, embedded at build time from glsl/.
 #include "ptOrderCheckFS.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cstring>
 
 namespace pt
@@ -64,7 +68,21 @@ const char* OrderCheck::GetGuaranteeName(Guarantee guarantee)
 }
 
 //------------------------------------------------------------------------------
-bool OrderCheck::Begin(int width, int height, Guarantee guarantee)
+// Both methods' fragments have opacity at most tau_max times their length
+// (1 - exp(-x) <= x; the classic linear form is min(1, x)), extinction
+// growing with opacity under both opacity models.
+double OrderCheck::InvisibleLength(const TransferFunction& tf)
+{
+  double tauMax = 0.0;
+  for (double s : tf.GetOpacityScalars())
+  {
+    tauMax = std::max(tauMax, tf.Extinction(s));
+  }
+  return tauMax > 0.0 ? std::min<double>(FLT_MAX, (0.5 / 255.0) / tauMax) : FLT_MAX;
+}
+
+//------------------------------------------------------------------------------
+bool OrderCheck::Begin(int width, int height, Guarantee guarantee, double invisibleLength)
 {
   if (guarantee == Guarantee::None || width <= 0 || height <= 0)
   {
@@ -75,7 +93,15 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee)
     glGenBuffers(1, &this->Counter);
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
     glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_READ);
+    glGenBuffers(1, &this->Parameters);
+    glBindBuffer(GL_UNIFORM_BUFFER, this->Parameters);
+    glBufferData(GL_UNIFORM_BUFFER, 4 * sizeof(GLfloat), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
   }
+  const GLfloat parameters[4] = { static_cast<GLfloat>(invisibleLength), 0, 0, 0 };
+  glBindBuffer(GL_UNIFORM_BUFFER, this->Parameters);
+  glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof(parameters), parameters);
+  glBindBuffer(GL_UNIFORM_BUFFER, 0);
   if (this->Size[0] != width || this->Size[1] != height)
   {
     if (this->Image)
@@ -99,6 +125,7 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee)
   // Binding points 1: the A-buffer's counters use atomic binding 0 and its
   // resolve image unit 0.
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 1, this->Counter);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 3, this->Parameters);
   glBindImageTexture(1, this->Image, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_ATOMIC_COUNTER_BARRIER_BIT);
   this->Kind = guarantee;
@@ -122,6 +149,7 @@ std::uint32_t OrderCheck::Finish()
   glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(violations), &violations);
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 1, 0);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 3, 0);
   glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   return violations;
 }
@@ -154,7 +182,8 @@ void OrderCheck::ReleaseGraphicsResources()
   if (this->Counter)
   {
     glDeleteBuffers(1, &this->Counter);
-    this->Counter = 0;
+    glDeleteBuffers(1, &this->Parameters);
+    this->Counter = this->Parameters = 0;
   }
   this->Size[0] = this->Size[1] = 0;
 }

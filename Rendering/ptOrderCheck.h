@@ -13,7 +13,9 @@
  * order as the floats do) and counts, with an atomic counter, the fragments
  * whose exit depth lies behind it. Depths are linear, distances along the
  * view direction (not window z, which compresses far away), and compared
- * with a relative tolerance (see ptOrderCheckFS.glsl). Fragments whose
+ * with a tolerance that cannot hide a fragment out of order that could show:
+ * half the fragment's own length, at least a length too short to hold
+ * 0.5/255 of opacity (see ptOrderCheckFS.glsl). Fragments whose
  * output is exactly zero cannot change the image and are not checked.
  * Finish returns the count: zero means the frame's image is the one any
  * exact visibility order gives, so the A-buffer is not needed.
@@ -37,6 +39,7 @@
 
 namespace pt
 {
+class TransferFunction;
 
 class OrderCheck
 {
@@ -55,10 +58,13 @@ public:
   /**
    * Before a drawing: the nearest-entry image for a width x height target
    * cleared, the counter zeroed, both bound, and this check active, so that
-   * the blending programs made until Finish check (GetActive). False when
-   * guarantee is None.
+   * the blending programs made until Finish check (GetActive).
+   * invisibleLength: a depth interval that cannot hold visible opacity
+   * (InvisibleLength), the tolerance's floor. False when guarantee is None.
    */
-  bool Begin(int width, int height, Guarantee guarantee);
+  bool Begin(int width, int height, Guarantee guarantee, double invisibleLength);
+  /// The length over which the transfer function's largest extinction gives opacity 0.5/255.
+  static double InvisibleLength(const TransferFunction& tf);
   /// After the drawing: the number of order violations counted; inactive again.
   std::uint32_t Finish();
 
@@ -73,6 +79,7 @@ private:
   static thread_local const OrderCheck* Active;
   GLuint Image = 0;   // r32ui: per pixel the nearest entry depth so far
   GLuint Counter = 0; // atomic counter buffer: the violations
+  GLuint Parameters = 0; // uniform buffer: ptInvisibleLength
   int Size[2] = { 0, 0 };
   Guarantee Kind = Guarantee::None;
 };

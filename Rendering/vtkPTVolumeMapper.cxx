@@ -525,7 +525,8 @@ bool vtkPTVolumeMapper::DrawCells(
   // 1. Automatic: the cell order, verified in the same pass.
   bool checkedImage = false;
   if (this->Ordering == ORDERING_AUTOMATIC &&
-    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee()))
+    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee(),
+      pt::OrderCheck::InvisibleLength(impl.Mesh.Transfer)))
   {
     ok = draw(nullptr);
     this->LastNumberOfOrderViolations = static_cast<vtkIdType>(impl.OrderCheck.Finish());

@@ -14,6 +14,12 @@ layout(pixel_interlock_ordered) in;
 // 0xFFFFFFFF: none yet.
 layout(binding = 1, r32ui) coherent uniform uimage2D ptNearestEntry;
 layout(binding = 1, offset = 0) uniform atomic_uint ptOrderViolations;
+// A depth interval too short to hold visible opacity: (0.5/255) / the
+// transfer function's largest extinction (OrderCheck::InvisibleLength).
+layout(std140, binding = 3) uniform ptOrderCheckParameters
+{
+  float ptInvisibleLength;
+};
 
 // Float bits mapped so that they order as uints as the floats do, negative
 // depths (possible under parallel projection) included.
@@ -41,17 +47,18 @@ void ptCheckOrder(vec4 color, float entry, float exit)
   {
     return;
   }
-  // The tolerance: a cell's exit and its neighbour's entry on a shared face
-  // come from different plane equations (exact) or vertices (classic), in
-  // float, each a few roundings of about 6e-8 of the depth: they agree
-  // within about 1e-6 of it; 1e-5 leaves a tenfold margin. A violation
-  // within it cannot show: cells do not overlap, so a fragment behind the
-  // nearest entry by at most 1e-5 of the depth means that the cell in front
-  // is at most that thin there, and swapping two "over" operations changes
-  // the pixel by at most the thinner one's opacity, below 1/255 unless the
-  // extinction times the distance to the eye exceeds 390.
+  // The tolerance. Cells do not overlap, so a fragment out of order lies
+  // entirely behind a fragment drawn before it: its exit lies at least its
+  // own length (exit - entry) behind the nearest entry. Half of that length
+  // as tolerance still finds every such fragment, and absorbs the rounding
+  // of the two depths on a shared face (different plane equations in the
+  // exact method, the rasterizer's snapping and interpolation in the
+  // classic one: up to about 1e-3 of the depth on faces seen at grazing
+  // angles, measured). Below ptInvisibleLength the fragments involved all
+  // lie in a depth interval that short, whose opacity is at most
+  // tau_max * length < 0.5/255: reordering them cannot show.
   float nearest = ptDepthFromBits(before);
-  if (exit > nearest + 1.0e-5 * abs(nearest))
+  if (exit > nearest + max(ptInvisibleLength, 0.5 * (exit - entry)))
   {
     atomicCounterIncrement(ptOrderViolations);
   }

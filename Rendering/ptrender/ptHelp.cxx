@@ -65,9 +65,12 @@ optional. camera.json needs position, focal_point, view_up, and view_angle
   --integration exponential|linear
                       section 2.5 opacity at the thick vertex (default exponential).
   --sort automatic|centroid|mpvo|order-independent
-                      visibility ordering (default automatic: MPVO, or the
-                      per-pixel A-buffer when the mesh is not convex or the
-                      order has cycles; --frames reports the one used).
+                      visibility ordering (default automatic: MPVO; when the
+                      mesh is not convex or the order has cycles, MPVO checked
+                      per pixel in the same pass, and the A-buffer only for a
+                      frame where the check finds a fragment out of order;
+                      --frames reports the one used, order_verified and
+                      order_violations).
   --method NAME       rendering method of vtkPTVolumeMapper (default classic,
                       the 1990 paper); known: @METHODS@. Or `reference`: the
                       exact CPU ray caster vtkPTReferenceRenderer instead of the
