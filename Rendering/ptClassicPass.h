@@ -9,7 +9,9 @@
  * ptThickPoint, ptRayIntegration) into a vertex and an index buffer whose
  * triangles are in visibility order; DrawBatch uploads and draws them with
  * glsl/ptTrianglesVS.glsl and ptTrianglesFS.glsl, depth tested against the
- * opaque scene. Internal to the mapper.
+ * opaque scene. While an order check is begun (ptOrderCheck.h) each vertex
+ * also carries the cell's front and back depth there (a second buffer, 40
+ * bytes a cell, only in checked drawings). Internal to the mapper.
  */
 #ifndef ptClassicPass_h
 #define ptClassicPass_h
