@@ -31,6 +31,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -56,6 +57,12 @@ struct vtkPTVolumeMapper::Internals
   pt::ExactPass Exact;
   pt::ABuffer ABuffer;
   pt::OrderCheck OrderCheck;
+  // After a check that found violations, the next frames of the same mesh,
+  // transfer function and size go straight to the A-buffer, checking again
+  // every CheckRetryInterval-th: each failed check is a drawing wasted.
+  static constexpr int CheckRetryInterval = 16;
+  std::uint64_t FailedCheck[3] = { 0, 0, 0 };
+  int FramesSinceFailedCheck = -1; // -1: no failed check remembered
   bool WarnedNoABuffer = false;
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   vtkWindow* Context = nullptr;
@@ -476,7 +483,9 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
 //  1. automatic ordering on a mesh where no cell order is known right
 //     (frame.OrderIndependent): the MPVO(NC) order drawn with the order
 //     check (ptOrderCheck.h), where the context makes it sound; a frame
-//     without a violation is done, exact;
+//     without a violation is done, exact; after a frame with violations
+//     the check is tried again only every 16th frame of the same mesh,
+//     transfer function and size (the others go to the A-buffer);
 //  2. the order-independent frame, or a checked one with violations: the
 //     A-buffer, unless it overflowed for this mesh and size lately
 //     (ABuffer::ShouldTry);
@@ -522,9 +531,15 @@ bool vtkPTVolumeMapper::DrawCells(
     return draw(nullptr);
   }
 
-  // 1. Automatic: the cell order, verified in the same pass.
+  // 1. Automatic: the cell order, verified in the same pass (unless it
+  // failed lately for this mesh, transfer function and size).
+  const std::uint64_t checkKey[3] = { impl.Mesh.MeshBuiltFrom, impl.Mesh.ColorsBuiltFrom,
+    (static_cast<std::uint64_t>(frame.Size[0]) << 32) | static_cast<std::uint32_t>(frame.Size[1]) };
+  const bool sameKey = std::equal(checkKey, checkKey + 3, impl.FailedCheck);
+  const bool checkFailedLately = sameKey && impl.FramesSinceFailedCheck >= 0 &&
+    ++impl.FramesSinceFailedCheck < Internals::CheckRetryInterval;
   bool checkedImage = false;
-  if (this->Ordering == ORDERING_AUTOMATIC &&
+  if (this->Ordering == ORDERING_AUTOMATIC && !checkFailedLately &&
     impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee(),
       pt::OrderCheck::InvisibleLength(impl.Mesh.Transfer)))
   {
@@ -534,8 +549,14 @@ bool vtkPTVolumeMapper::DrawCells(
     if (!ok || this->LastRenderAborted || this->LastNumberOfOrderViolations == 0)
     {
       this->LastOrderVerified = ok && !this->LastRenderAborted;
+      if (this->LastOrderVerified)
+      {
+        impl.FramesSinceFailedCheck = -1;
+      }
       return ok;
     }
+    std::copy(checkKey, checkKey + 3, impl.FailedCheck);
+    impl.FramesSinceFailedCheck = 0;
     checkedImage = true;
   }
 

@@ -156,7 +156,9 @@ public:
    * per-pixel check in the same pass that every fragment lies in front of
    * all those its pixel composited before it (GetLastOrderVerified); only a
    * frame where the check counts a violation is drawn again through the
-   * order-independent A-buffer. The check needs OpenGL 4.3 and a context
+   * order-independent A-buffer, and the next 15 frames of that mesh,
+   * transfer function and size go to the A-buffer without checking (a
+   * failed check costs a drawing). The check needs OpenGL 4.3 and a context
    * that runs a pixel's fragments in primitive order
    * (GL_ARB_fragment_shader_interlock, or Mesa's llvmpipe); elsewhere such
    * a mesh goes through the A-buffer every frame.

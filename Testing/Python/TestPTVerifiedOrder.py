@@ -14,6 +14,10 @@ mouth, two interlocking C shapes, a view along a concavity; after Williams
     draws the frame (ordering used: order-independent);
   - (b) on every view automatic's float image (CaptureVolumeImage) equals
     the A-buffer's within 1/255.
+An A-buffer over its budget (1 MiB): the frame that overflows warns and is
+drawn in MPVO order (reported as such, GetLastFrameFellBack), the next
+frames of the same mesh, size and budget go to MPVO order without trying the
+lists (no warning), and a larger budget gets the A-buffer back at once.
 Real non-convex meshes of PT_DATA_DIR (spx, fertility, screw, casting,
 bluntfin, comb; each skipped with a message when absent), both methods, one
 view: automatic equals the A-buffer within 1/255; printed: whether the order
@@ -212,6 +216,38 @@ def compare(name, view, method):
     return d_mpvo, automatic
 
 
+def overflow(mesh, size):
+    """The A-buffer over its budget, frame after frame (see the docstring)."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    view = View(mesh, (0.35, 0.5, 1), size)
+    mapper = M()
+    mapper.SetInputData(mesh)
+    mapper.SetOrdering(M.ORDERING_ORDER_INDEPENDENT)
+    mapper.SetABufferMemoryBudget(1)  # 32,768 fragments: far fewer than the view needs
+    warnings = []
+    mapper.AddObserver(vtkCommand.WarningEvent, lambda *a: warnings.append(1))
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(view.prop)
+    view.renderer.AddVolume(volume)
+    frames = []
+    for _ in range(4):
+        before = len(warnings)
+        view.window.Render()
+        frames.append((mapper.GetLastFrameFellBack(), mapper.GetLastOrderingUsed(), len(warnings) - before))
+    print("      overflow frames (fell back, ordering used, warnings): %s" % frames)
+    check(all(f[0] and f[1] == M.ORDERING_MPVO for f in frames),
+          "over budget: every frame drawn in MPVO order and reported so")
+    check(frames[0][2] == 1 and all(f[2] == 0 for f in frames[1:]),
+          "over budget: the first frame warns, the next ones do not try the A-buffer again")
+    mapper.SetABufferMemoryBudget(512)
+    view.window.Render()
+    check(not mapper.GetLastFrameFellBack() and mapper.GetLastOrderingUsed() == M.ORDERING_ORDER_INDEPENDENT,
+          "a budget that fits: the A-buffer draws the next frame")
+    view.renderer.RemoveAllViewProps()
+    view.close()
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--data", default=os.environ.get("PT_DATA_DIR", ""))
@@ -242,6 +278,8 @@ def main():
                           "A-buffer draws" % (label, M.GetMethodName(method)))
             check(wrong > 0, "%s, %s: MPVONC is wrong on %d of its %d views (a case where it fails)"
                   % (name, M.GetMethodName(method), wrong, len(directions)))
+
+    overflow(constructed[0][1], 2 * args.size)
 
     real = [("spx.vtk", None), ("fertility_ftetwild.vtu", "heat"), ("screw_gmsh.vtu", "wave"),
             ("casting_tetgen.vtu", "heat"), ("bluntfin_tets_merged.vtu", "Density"),
