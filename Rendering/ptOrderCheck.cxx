@@ -1,14 +1,10 @@
 #include "ptOrderCheck.h"
 
-#include "ptTransferFunction.h"
-
 #include "vtkShaderProgram.h"
 
 // Shaders, embedded at build time from glsl/.
 #include "ptOrderCheckFS.h"
 
-#include <algorithm>
-#include <cfloat>
 #include <cstring>
 
 namespace pt
@@ -68,21 +64,7 @@ const char* OrderCheck::GetGuaranteeName(Guarantee guarantee)
 }
 
 //------------------------------------------------------------------------------
-// Both methods' fragments have opacity at most tau_max times their length
-// (1 - exp(-x) <= x; the classic linear form is min(1, x)), extinction
-// growing with opacity under both opacity models.
-double OrderCheck::InvisibleLength(const TransferFunction& tf)
-{
-  double tauMax = 0.0;
-  for (double s : tf.GetOpacityScalars())
-  {
-    tauMax = std::max(tauMax, tf.Extinction(s));
-  }
-  return tauMax > 0.0 ? std::min<double>(FLT_MAX, (0.5 / 255.0) / tauMax) : FLT_MAX;
-}
-
-//------------------------------------------------------------------------------
-bool OrderCheck::Begin(int width, int height, Guarantee guarantee, double invisibleLength)
+bool OrderCheck::Begin(int width, int height, Guarantee guarantee)
 {
   if (guarantee == Guarantee::None || width <= 0 || height <= 0)
   {
@@ -93,40 +75,37 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee, double invisi
     glGenBuffers(1, &this->Counter);
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
     glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_READ);
-    glGenBuffers(1, &this->Parameters);
-    glBindBuffer(GL_UNIFORM_BUFFER, this->Parameters);
-    glBufferData(GL_UNIFORM_BUFFER, 4 * sizeof(GLfloat), nullptr, GL_DYNAMIC_DRAW);
-    glBindBuffer(GL_UNIFORM_BUFFER, 0);
   }
-  const GLfloat parameters[4] = { static_cast<GLfloat>(invisibleLength), 0, 0, 0 };
-  glBindBuffer(GL_UNIFORM_BUFFER, this->Parameters);
-  glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof(parameters), parameters);
-  glBindBuffer(GL_UNIFORM_BUFFER, 0);
   if (this->Size[0] != width || this->Size[1] != height)
   {
-    if (this->Image)
+    if (this->Images[0])
     {
-      glDeleteTextures(1, &this->Image);
+      glDeleteTextures(2, this->Images);
     }
-    glGenTextures(1, &this->Image);
-    glBindTexture(GL_TEXTURE_2D, this->Image);
-    glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, width, height);
+    glGenTextures(2, this->Images);
+    for (GLuint image : this->Images)
+    {
+      glBindTexture(GL_TEXTURE_2D, image);
+      glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, width, height);
+    }
     glBindTexture(GL_TEXTURE_2D, 0);
     this->Size[0] = width;
     this->Size[1] = height;
   }
-  // No fragment yet: above every depth's bits.
+  // No fragment yet: above every depth's bits; no opacity out of order.
   const GLuint empty = 0xFFFFFFFFu;
-  glClearTexImage(this->Image, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+  glClearTexImage(this->Images[0], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+  const GLuint none = 0;
+  glClearTexImage(this->Images[1], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &none);
   const GLuint zero = 0;
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
   glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(zero), &zero);
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
-  // Binding points 1: the A-buffer's counters use atomic binding 0 and its
-  // resolve image unit 0.
+  // Binding points 1 and 2: the A-buffer's counters use atomic binding 0
+  // and its resolve image unit 0.
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 1, this->Counter);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 3, this->Parameters);
-  glBindImageTexture(1, this->Image, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(1, this->Images[0], 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(2, this->Images[1], 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_ATOMIC_COUNTER_BARRIER_BIT);
   this->Kind = guarantee;
   Active = this;
@@ -149,8 +128,8 @@ std::uint32_t OrderCheck::Finish()
   glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(violations), &violations);
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 1, 0);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 3, 0);
   glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  glBindImageTexture(2, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   return violations;
 }
 
@@ -174,16 +153,15 @@ void OrderCheck::ReleaseGraphicsResources()
   {
     Active = nullptr;
   }
-  if (this->Image)
+  if (this->Images[0])
   {
-    glDeleteTextures(1, &this->Image);
-    this->Image = 0;
+    glDeleteTextures(2, this->Images);
+    this->Images[0] = this->Images[1] = 0;
   }
   if (this->Counter)
   {
     glDeleteBuffers(1, &this->Counter);
-    glDeleteBuffers(1, &this->Parameters);
-    this->Counter = this->Parameters = 0;
+    this->Counter = 0;
   }
   this->Size[0] = this->Size[1] = 0;
 }

@@ -10,15 +10,19 @@
  * every blending drawing (ABuffer::ReadyProgram binds PT_OUTPUT to "blend +
  * check", glsl/ptOrderCheckFS.glsl) keeps that nearest entry depth per pixel
  * in an r32ui image (imageAtomicMin of the depth's bits, mapped so that they
- * order as the floats do) and counts, with an atomic counter, the fragments
- * whose exit depth lies behind it. Depths are linear, distances along the
- * view direction (not window z, which compresses far away), and compared
- * with a tolerance that cannot hide a fragment out of order that could show:
- * half the fragment's own length, at least a length too short to hold
- * 0.5/255 of opacity (see ptOrderCheckFS.glsl). Fragments whose
- * output is exactly zero cannot change the image and are not checked.
- * Finish returns the count: zero means the frame's image is the one any
- * exact visibility order gives, so the A-buffer is not needed.
+ * order as the floats do); a fragment whose exit depth lies behind it by
+ * more than half the fragment's own length is out of order (a fragment
+ * truly out of order lies at least its whole length behind: the half
+ * absorbs rounding on shared faces). Depths are linear, distances along the
+ * view direction (not window z, which compresses far away). Putting the
+ * fragments found out of order back in their places changes a pixel by at
+ * most the sum of their opacities, kept per pixel in a second r32ui image
+ * (imageAtomicAdd, fixed point); an atomic counter counts the pixels where
+ * that sum passes 0.5/255, the violations. Fragments whose output is
+ * exactly zero cannot change the image and are not checked. Finish returns
+ * the count: zero means the frame's image is within 0.5/255 of the one an
+ * exact visibility order gives, so the A-buffer is not needed. Memory: 8
+ * bytes a pixel.
  *
  * The check is sound only where a pixel's fragments run their check in
  * primitive order (a false positive costs time, a false negative would be a
@@ -39,7 +43,6 @@
 
 namespace pt
 {
-class TransferFunction;
 
 class OrderCheck
 {
@@ -58,13 +61,10 @@ public:
   /**
    * Before a drawing: the nearest-entry image for a width x height target
    * cleared, the counter zeroed, both bound, and this check active, so that
-   * the blending programs made until Finish check (GetActive).
-   * invisibleLength: a depth interval that cannot hold visible opacity
-   * (InvisibleLength), the tolerance's floor. False when guarantee is None.
+   * the blending programs made until Finish check (GetActive). False when
+   * guarantee is None.
    */
-  bool Begin(int width, int height, Guarantee guarantee, double invisibleLength);
-  /// The length over which the transfer function's largest extinction gives opacity 0.5/255.
-  static double InvisibleLength(const TransferFunction& tf);
+  bool Begin(int width, int height, Guarantee guarantee);
   /// After the drawing: the number of order violations counted; inactive again.
   std::uint32_t Finish();
 
@@ -77,9 +77,9 @@ public:
 
 private:
   static thread_local const OrderCheck* Active;
-  GLuint Image = 0;   // r32ui: per pixel the nearest entry depth so far
+  // r32ui, per pixel: the nearest entry depth so far; the opacity found out of order.
+  GLuint Images[2] = { 0, 0 };
   GLuint Counter = 0; // atomic counter buffer: the violations
-  GLuint Parameters = 0; // uniform buffer: ptInvisibleLength
   int Size[2] = { 0, 0 };
   Guarantee Kind = Guarantee::None;
 };

@@ -540,8 +540,7 @@ bool vtkPTVolumeMapper::DrawCells(
     ++impl.FramesSinceFailedCheck < Internals::CheckRetryInterval;
   bool checkedImage = false;
   if (this->Ordering == ORDERING_AUTOMATIC && !checkFailedLately &&
-    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee(),
-      pt::OrderCheck::InvisibleLength(impl.Mesh.Transfer)))
+    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee()))
   {
     ok = draw(nullptr);
     this->LastNumberOfOrderViolations = static_cast<vtkIdType>(impl.OrderCheck.Finish());

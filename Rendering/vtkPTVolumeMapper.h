@@ -199,7 +199,8 @@ public:
    * order check found it right at every pixel (no A-buffer needed).
    */
   bool GetLastOrderVerified() const { return this->LastOrderVerified; }
-  /// Fragments the last frame's order check found behind what their pixel had composited.
+  /// Fragments the last frame's order check found behind what their pixel had composited
+  /// (0 when the last frame ran no check).
   vtkIdType GetLastNumberOfOrderViolations() const { return this->LastNumberOfOrderViolations; }
 
   /**

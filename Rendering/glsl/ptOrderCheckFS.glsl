@@ -13,13 +13,11 @@ layout(pixel_interlock_ordered) in;
 // Per pixel the nearest entry depth so far, as ordered bits (below);
 // 0xFFFFFFFF: none yet.
 layout(binding = 1, r32ui) coherent uniform uimage2D ptNearestEntry;
+// Per pixel the opacity of its fragments found out of order, in units of
+// 2^-24.
+layout(binding = 2, r32ui) coherent uniform uimage2D ptMisorderedOpacity;
+// Pixels whose out-of-order fragments hold more than 0.5/255 of opacity.
 layout(binding = 1, offset = 0) uniform atomic_uint ptOrderViolations;
-// A depth interval too short to hold visible opacity: (0.5/255) / the
-// transfer function's largest extinction (OrderCheck::InvisibleLength).
-layout(std140, binding = 3) uniform ptOrderCheckParameters
-{
-  float ptInvisibleLength;
-};
 
 // Float bits mapped so that they order as uints as the floats do, negative
 // depths (possible under parallel projection) included.
@@ -42,23 +40,35 @@ void ptCheckOrder(vec4 color, float entry, float exit)
   {
     return;
   }
-  uint before = imageAtomicMin(ptNearestEntry, ivec2(gl_FragCoord.xy), ptOrderedBits(entry));
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  uint before = imageAtomicMin(ptNearestEntry, pixel, ptOrderedBits(entry));
   if (before == 0xFFFFFFFFu)
   {
     return;
   }
-  // The tolerance. Cells do not overlap, so a fragment out of order lies
-  // entirely behind a fragment drawn before it: its exit lies at least its
-  // own length (exit - entry) behind the nearest entry. Half of that length
-  // as tolerance still finds every such fragment, and absorbs the rounding
-  // of the two depths on a shared face (different plane equations in the
-  // exact method, the rasterizer's snapping and interpolation in the
-  // classic one: up to about 1e-3 of the depth on faces seen at grazing
-  // angles, measured). Below ptInvisibleLength the fragments involved all
-  // lie in a depth interval that short, whose opacity is at most
-  // tau_max * length < 0.5/255: reordering them cannot show.
+  // Out of order? Cells do not overlap, so a fragment out of order lies
+  // entirely behind one drawn before it: its exit lies at least its own
+  // length (exit - entry) behind the nearest entry so far. Half that length
+  // as tolerance finds every such fragment and absorbs the rounding of the
+  // two depths of a shared face (different plane equations in the exact
+  // method, the rasterizer's snapping and interpolation in the classic one:
+  // up to about 1e-3 of the depth on faces seen at grazing angles).
   float nearest = ptDepthFromBits(before);
-  if (exit > nearest + max(ptInvisibleLength, 0.5 * (exit - entry)))
+  if (exit <= nearest + 0.5 * (exit - entry))
+  {
+    return;
+  }
+  // Does it show? Moving one premultiplied fragment B across others X
+  // changes the pixel by |a_B c_X - a_X c_B| <= a_B; the fragments found in
+  // order are in order among themselves, so putting each one found out of
+  // order back in its place changes the pixel by at most the sum of their
+  // opacities. A pixel is a violation when that sum passes 0.5/255 (counted
+  // once, as it passes); thin fragments near a cell's outline, where the
+  // rounding is largest, have almost no opacity.
+  const uint threshold = uint(0.5 / 255.0 * 16777216.0);
+  uint opacity = uint(clamp(color.a, 0.0, 1.0) * 16777216.0);
+  uint sum = imageAtomicAdd(ptMisorderedOpacity, pixel, opacity);
+  if (sum < threshold && sum + opacity >= threshold)
   {
     atomicCounterIncrement(ptOrderViolations);
   }
