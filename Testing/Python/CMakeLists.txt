@@ -34,11 +34,32 @@ add_test(NAME PythonPTOrderings
 set_tests_properties(PythonPTOrderings PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;ordering" TIMEOUT 600)
 
+# Non-finite values (NaN, infinities) in scalars and coordinates: the cells
+# they touch dropped, counted, said once, by both methods and ptrender.
+add_test(NAME PythonPTNonFinite
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTNonFinite.py"
+    $<$<BOOL:${PT_BUILD_PTRENDER}>:--ptrender> $<$<BOOL:${PT_BUILD_PTRENDER}>:$<TARGET_FILE:ptrender>>)
+set_tests_properties(PythonPTNonFinite PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
+# Any vtkDataSet as input (image data through SetInputData and the
+# pipeline), SetInputData(None), and polygonal data refused clearly.
+add_test(NAME PythonPTInputTypes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTInputTypes.py")
+set_tests_properties(PythonPTInputTypes PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
+# One mapper in two render windows: no GL errors, the same images.
+add_test(NAME PythonPTSharedMapper
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTSharedMapper.py")
+set_tests_properties(PythonPTSharedMapper PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
 # The exact method on large meshes (TestPTLargeMeshes.py): cell ids past
 # 2^23 (8.46 million tetrahedra, the built-in scene's with the highest ids,
-# against the reference; about 20 s, 5.3 GB), and a mesh past the texture
-# buffer's limit (22.4 million: one clear error, classic renders it; about
-# 15 s, 3.7 GB).
+# against the reference; about 20 s, 5.3 GB), and a mesh past one texture
+# buffer's limit (22.4 million, the built-in scene's cells in the second
+# buffer, against the reference; about 95 s, 9.6 GB).
 add_test(NAME PythonPTLargeCellIds
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTLargeMeshes.py")
 add_test(NAME PythonPTBeyondTextureLimit
@@ -55,3 +76,13 @@ add_test(NAME PythonPTVerifiedOrder
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTVerifiedOrder.py" --data "${PT_DATA_DIR}")
 set_tests_properties(PythonPTVerifiedOrder PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;ordering;rendering" TIMEOUT 900)
+
+# Interactive frames (TestPTInteractive.py): a tiny allocated render time
+# raises the image sample distance (a reduced image, the still one on a
+# coarser grid, 1/16 of the pixels), the next still frame is the normal
+# image exactly, and opaque geometry still hides the volume at the reduced
+# resolution; both methods, an offset viewport, a multisampled window.
+add_test(NAME PythonPTInteractive
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTInteractive.py")
+set_tests_properties(PythonPTInteractive PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
