@@ -41,6 +41,7 @@ set(private_sources
   ptIntensityPass.cxx
   ptIntensityResolve.cxx
   ptMeshCache.cxx
+  ptOrderCheck.cxx
   ptRenderTarget.cxx)
 set(private_headers
   ptABuffer.h
@@ -51,6 +52,7 @@ set(private_headers
   ptIntensityPass.h
   ptIntensityResolve.h
   ptMeshCache.h
+  ptOrderCheck.h
   ptRenderTarget.h)
 
 # Shaders live in glsl/ and are embedded at build time as C strings.
@@ -64,6 +66,7 @@ set(shader_files
   glsl/ptABufferDec.glsl
   glsl/ptABufferFS.glsl
   glsl/ptABufferResolveCS.glsl
+  glsl/ptOrderCheckFS.glsl
   glsl/ptFullScreenVS.glsl
   glsl/ptCellRayFS.glsl
   glsl/ptIntensityFS.glsl

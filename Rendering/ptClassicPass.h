@@ -9,7 +9,9 @@
  * ptThickPoint, ptRayIntegration) into a vertex and an index buffer whose
  * triangles are in visibility order; DrawBatch uploads and draws them with
  * glsl/ptTrianglesVS.glsl and ptTrianglesFS.glsl, depth tested against the
- * opaque scene. Internal to the mapper.
+ * opaque scene. While an order check is begun (ptOrderCheck.h) each vertex
+ * also carries the cell's front and back depth there (a second buffer, 40
+ * bytes a cell, only in checked drawings). Internal to the mapper.
  */
 #ifndef ptClassicPass_h
 #define ptClassicPass_h
@@ -47,17 +49,26 @@ public:
 
 private:
   IntegrationForm Form = IntegrationForm::Exponential;
+  double LinearDepth(const double world[3]) const;
+  float ScreenLinear(double depth) const;
 
   // Per frame, per point (ProjectPoints).
   std::vector<double> NDC;            // view coordinates
   std::vector<unsigned char> InFront; // in front of the eye plane
   std::vector<unsigned char> Outcode; // frustum planes it lies outside of
+  std::vector<float> Depth;           // linear depth, for the order check
+  double CameraPosition[3] = { 0, 0, 0 };
+  double ViewDirection[3] = { 0, 0, -1 };
+  bool Parallel = false;
+  bool Checking = false; // this drawing checks the order (ptOrderCheck.h)
   // One batch of triangles (CellsPerBatch cells).
   std::vector<float> Vertices;
   std::vector<std::uint32_t> Indices;
+  std::vector<float> FrontBack; // checking: front and back depth per vertex
 
   vtkNew<vtkOpenGLBufferObject> VBO;
   vtkNew<vtkOpenGLBufferObject> IBO;
+  vtkNew<vtkOpenGLBufferObject> DepthVBO;
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   vtkShaderProgram* AttributesBoundFor = nullptr;
 };

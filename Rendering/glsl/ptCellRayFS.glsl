@@ -58,11 +58,12 @@ vec4 CellTexel(int cell, int k)
 
 // The segment of this fragment's pixel ray in `cell`: its scalars at the
 // front and the back (the GPU's mapped scalars), its world length, and the
-// depth of its back end along viewDirection from the mesh centre's plane
-// (the A-buffer sorts a pixel's segments by it: cells do not overlap);
-// false when the ray misses the cell or the segment is empty.
+// depths of its ends along viewDirection from the mesh centre's plane (the
+// A-buffer sorts a pixel's segments by the back's: cells do not overlap;
+// the order check takes both); false when the ray misses the cell or the
+// segment is empty.
 bool CellSegment(int cell, out float sFront, out float sBack, out float segmentLength,
-  out float exitDepth)
+  out float entryDepth, out float exitDepth)
 {
   vec2 ndcXY = 2.0 * gl_FragCoord.xy / viewport.zw - 1.0;
   vec3 dir = (parallelProjection != 0) ? viewDirection
@@ -115,6 +116,7 @@ bool CellSegment(int cell, out float sFront, out float sBack, out float segmentL
   sFront = dot(gradient.xyz, o + tEnter * dir) + gradient.w;
   sBack = dot(gradient.xyz, o + tExit * dir) + gradient.w;
   segmentLength = tExit - tEnter;
+  entryDepth = dot(viewDirection, oFromCenter + tEnter * dir);
   exitDepth = dot(viewDirection, oFromCenter + tExit * dir);
   return true;
 }

@@ -164,8 +164,8 @@ vec4 EvaluateIn(int k, float s)
 
 void main()
 {
-  float sFront, sBack, length, exitDepth;
-  if (!CellSegment(vCell, sFront, sBack, length, exitDepth))
+  float sFront, sBack, length, entryDepth, exitDepth;
+  if (!CellSegment(vCell, sFront, sBack, length, entryDepth, exitDepth))
   {
     discard;
   }
@@ -210,6 +210,7 @@ void main()
     vA = vB;
     next += increasing ? 1 : -1;
   }
-  // The A-buffer sorts a pixel's segments by where they end: cells do not overlap.
-  PT_OUTPUT(vec4(C, 1.0 - T), exitDepth);
+  // The A-buffer sorts a pixel's segments by where they end: cells do not
+  // overlap. The order check takes the depths of both ends.
+  PT_OUTPUT(vec4(C, 1.0 - T), exitDepth, entryDepth, exitDepth);
 }

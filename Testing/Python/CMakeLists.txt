@@ -68,6 +68,15 @@ add_test(NAME PythonPTBeyondTextureLimit
 set_tests_properties(PythonPTLargeCellIds PythonPTBeyondTextureLimit PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;large" TIMEOUT 600)
 
+# Automatic ordering's verified MPVO order (TestPTVerifiedOrder.py): on
+# constructed meshes where MPVONC is wrong the check finds violations and the
+# A-buffer draws; automatic equals the A-buffer within 1/255 there and on the
+# non-convex meshes of PT_DATA_DIR (skipped when absent), both methods.
+add_test(NAME PythonPTVerifiedOrder
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTVerifiedOrder.py" --data "${PT_DATA_DIR}")
+set_tests_properties(PythonPTVerifiedOrder PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;ordering;rendering" TIMEOUT 900)
+
 # Interactive frames (TestPTInteractive.py): a tiny allocated render time
 # raises the image sample distance (a reduced image, the still one on a
 # coarser grid, 1/16 of the pixels), the next still frame is the normal

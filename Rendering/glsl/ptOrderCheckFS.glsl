@@ -1,0 +1,81 @@
+// Verified cell order (ptOrderCheck.h): blend as usual, and check that the
+// fragment lies entirely in front of every fragment its pixel composited
+// before it. Included into a fragment shader in place of its output:
+// PT_OUTPUT(c, key, entry, exit) blends premultiplied colour c; entry and
+// exit are the fragment's linear depths (along the view direction) where
+// its ray enters and leaves the cell.
+//VTK::Output::Dec
+// Fragments behind opaque geometry are not checked: they are not drawn.
+layout(early_fragment_tests) in;
+#ifdef PT_INTERLOCK
+layout(pixel_interlock_ordered) in;
+#endif
+// Per pixel the nearest entry depth so far, as ordered bits (below);
+// 0xFFFFFFFF: none yet.
+layout(binding = 1, r32ui) coherent uniform uimage2D ptNearestEntry;
+// Per pixel the opacity of its fragments found out of order, in units of
+// 2^-24.
+layout(binding = 2, r32ui) coherent uniform uimage2D ptMisorderedOpacity;
+// Pixels whose out-of-order fragments hold more than 0.5/255 of opacity.
+layout(binding = 1, offset = 0) uniform atomic_uint ptOrderViolations;
+
+// Float bits mapped so that they order as uints as the floats do, negative
+// depths (possible under parallel projection) included.
+uint ptOrderedBits(float depth)
+{
+  uint bits = floatBitsToUint(depth);
+  return (bits & 0x80000000u) != 0u ? ~bits : (bits | 0x80000000u);
+}
+
+float ptDepthFromBits(uint bits)
+{
+  return uintBitsToFloat((bits & 0x80000000u) != 0u ? (bits & 0x7FFFFFFFu) : ~bits);
+}
+
+void ptCheckOrder(vec4 color, float entry, float exit)
+{
+  // A fragment whose output is exactly zero cannot change the image, where
+  // ever it lies.
+  if (color == vec4(0.0))
+  {
+    return;
+  }
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  uint before = imageAtomicMin(ptNearestEntry, pixel, ptOrderedBits(entry));
+  if (before == 0xFFFFFFFFu)
+  {
+    return;
+  }
+  // Out of order? Cells do not overlap, so a fragment out of order lies
+  // entirely behind one drawn before it: its exit lies at least its own
+  // length (exit - entry) behind the nearest entry so far. Half that length
+  // as tolerance finds every such fragment and absorbs the rounding of the
+  // two depths of a shared face (different plane equations in the exact
+  // method, the rasterizer's snapping and interpolation in the classic one:
+  // up to about 1e-3 of the depth on faces seen at grazing angles).
+  float nearest = ptDepthFromBits(before);
+  if (exit <= nearest + 0.5 * (exit - entry))
+  {
+    return;
+  }
+  // Does it show? Moving one premultiplied fragment B across others X
+  // changes the pixel by |a_B c_X - a_X c_B| <= a_B; the fragments found in
+  // order are in order among themselves, so putting each one found out of
+  // order back in its place changes the pixel by at most the sum of their
+  // opacities. A pixel is a violation when that sum passes 0.5/255 (counted
+  // once, as it passes); thin fragments near a cell's outline, where the
+  // rounding is largest, have almost no opacity.
+  const uint threshold = uint(0.5 / 255.0 * 16777216.0);
+  uint opacity = uint(clamp(color.a, 0.0, 1.0) * 16777216.0);
+  uint sum = imageAtomicAdd(ptMisorderedOpacity, pixel, opacity);
+  if (sum < threshold && sum + opacity >= threshold)
+  {
+    atomicCounterIncrement(ptOrderViolations);
+  }
+}
+
+#ifdef PT_INTERLOCK
+#define PT_OUTPUT(c, key, entry, exit) beginInvocationInterlockARB(); ptCheckOrder(c, entry, exit); endInvocationInterlockARB(); gl_FragData[0] = c
+#else
+#define PT_OUTPUT(c, key, entry, exit) ptCheckOrder(c, entry, exit); gl_FragData[0] = c
+#endif
