@@ -155,9 +155,10 @@
           <Entry value="3" text="Order Independent (A-buffer)" />
         </EnumerationDomain>
         <Documentation>
-          Visibility order of the cells. Automatic: MPVO, or the
-          order-independent A-buffer when the mesh is not convex or its
-          order has cycles. Centroid: centroid distance, fast and
+          Visibility order of the cells. Automatic: MPVO; when the mesh is
+          not convex or its order has cycles, MPVO checked per pixel in the
+          same pass, and the order-independent A-buffer only for a frame
+          where the check finds a fragment out of order. Centroid: centroid distance, fast and
           approximate. MPVO: Williams' meshed-polyhedra visibility order,
           exact for convex acyclic meshes. Order Independent (A-buffer):
           fragments sorted per pixel (needs OpenGL 4.3), right for any mesh.

@@ -6,8 +6,9 @@ usage: TestAccuracy.py --output-dir DIR [--data-dir DIR] [--size W H] SCENE
 Every scene is rendered, same size, camera (clipping range fixed once, reset
 to the data's bounds as VTK's renderer does) and background, by
   - vtkPTVolumeMapper's EXACT method with its default ordering, automatic:
-    MPVO (an exact visibility order) for convex meshes, the order-independent
-    A-buffer for non-convex ones, where no cell order is right; and, printed
+    MPVO (an exact visibility order) for convex meshes; for non-convex ones
+    MPVO checked per pixel, the order-independent A-buffer where the check
+    fails (no cell order need be right there); and, printed
     only, with each ordering forced (centroid, mpvo, order-independent),
   - vtkPTVolumeMapper's CLASSIC method (the 1990 paper, default ordering),
   - VTK's own vtkOpenGLProjectedTetrahedraMapper,
@@ -718,9 +719,9 @@ def main():
     # The methods.
     results = {}
     # Asserted: the exact method with the mapper's default ordering,
-    # automatic: MPVO (an exact visibility order) for convex meshes, the
-    # order-independent A-buffer for non-convex ones, where no cell order is
-    # right. The orderings one by one are printed too (the centroid order is
+    # automatic: MPVO (an exact visibility order) for convex meshes; for
+    # non-convex ones MPVO checked per pixel, the A-buffer where the check
+    # fails. The orderings one by one are printed too (the centroid order is
     # approximate: it fails on the boundary layer's thin cells).
     exact_main = "exact"
     M = pt.vtkPTVolumeMapper
