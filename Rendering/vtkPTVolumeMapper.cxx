@@ -700,28 +700,41 @@ bool vtkPTVolumeMapper::SortCells(vtkRenderer* ren, vtkVolume* vol, pt::FrameSta
 }
 
 //------------------------------------------------------------------------------
-// Section 2.6: the cells drawn into a float RGBA buffer, testing against the
-// depth of the opaque geometry already drawn, then that buffer composited
-// over the render window.
-bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::FrameState& frame)
+// The renderer's OpenGL window, the mapper's resources made for it. A mapper
+// shared by two windows: the other context's objects are released in that
+// context (deleting them in this one raised GL errors every other frame),
+// then this one is current again.
+vtkOpenGLRenderWindow* vtkPTVolumeMapper::UseWindowOf(vtkRenderer* ren)
 {
   Internals& impl = *this->Impl;
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!renWin)
   {
     vtkErrorMacro("vtkPTVolumeMapper needs an OpenGL render window.");
-    return false;
+    return nullptr;
   }
   if (impl.Context && impl.Context != renWin)
   {
-    // A mapper shared by two windows: the other context's objects are
-    // released in that context (deleting them in this one raised GL errors
-    // every other frame), then this one is current again.
     impl.Context->MakeCurrent();
     this->ReleaseGraphicsResources(impl.Context);
     renWin->MakeCurrent();
   }
   impl.Context = renWin;
+  return renWin;
+}
+
+//------------------------------------------------------------------------------
+// Section 2.6: the cells drawn into a float RGBA buffer, testing against the
+// depth of the opaque geometry already drawn, then that buffer composited
+// over the render window.
+bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::FrameState& frame)
+{
+  Internals& impl = *this->Impl;
+  vtkOpenGLRenderWindow* renWin = this->UseWindowOf(ren);
+  if (!renWin)
+  {
+    return false;
+  }
   if (frame.Size[0] <= 0 || frame.Size[1] <= 0)
   {
     return true;
@@ -945,21 +958,11 @@ bool vtkPTVolumeMapper::RenderIntensity(vtkRenderer* ren, vtkVolume*, pt::FrameS
 bool vtkPTVolumeMapper::DrawIntensity(vtkRenderer* ren, pt::FrameState& frame)
 {
   Internals& impl = *this->Impl;
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  vtkOpenGLRenderWindow* renWin = this->UseWindowOf(ren);
   if (!renWin)
   {
-    vtkErrorMacro("vtkPTVolumeMapper needs an OpenGL render window.");
     return false;
   }
-  if (impl.Context && impl.Context != renWin)
-  {
-    // A mapper shared by two windows: the other context's objects are
-    // released in that context, then this one is current again.
-    impl.Context->MakeCurrent();
-    this->ReleaseGraphicsResources(impl.Context);
-    renWin->MakeCurrent();
-  }
-  impl.Context = renWin;
   if (frame.Size[0] <= 0 || frame.Size[1] <= 0)
   {
     return true;

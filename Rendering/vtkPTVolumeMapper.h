@@ -496,6 +496,7 @@ protected:
   bool ContinueFrame(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction);
   void SetCellCounts(const pt::CellCounts& counts);
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  vtkOpenGLRenderWindow* UseWindowOf(vtkRenderer* ren);
   /**
    * The intensity blend modes' frame, after the mesh and the colours are up
    * to date: no sort, the exact method's primitives reduced by
