@@ -132,6 +132,19 @@ public:
 private:
   std::ostringstream Stream;
 };
+
+// The value in [first, last] whose name is `name`, or -1.
+int FromName(const char* name, int first, int last, const char* (*nameOf)(int))
+{
+  for (int value = first; name && value <= last; ++value)
+  {
+    if (std::string(name) == nameOf(value))
+    {
+      return value;
+    }
+  }
+  return -1;
+}
 } // namespace
 
 vtkStandardNewMacro(vtkPTVolumeMapper);
@@ -184,14 +197,8 @@ const char* vtkPTVolumeMapper::GetOrderingName(int ordering)
 
 int vtkPTVolumeMapper::GetOrderingFromName(const char* name)
 {
-  for (int ordering = ORDERING_AUTOMATIC; ordering <= ORDERING_ORDER_INDEPENDENT; ++ordering)
-  {
-    if (name && std::string(name) == GetOrderingName(ordering))
-    {
-      return ordering;
-    }
-  }
-  return -1;
+  return FromName(
+    name, ORDERING_AUTOMATIC, ORDERING_ORDER_INDEPENDENT, &vtkPTVolumeMapper::GetOrderingName);
 }
 
 const char* vtkPTVolumeMapper::GetBlendModeName(int blendMode)
@@ -213,26 +220,13 @@ const char* vtkPTVolumeMapper::GetBlendModeName(int blendMode)
 
 int vtkPTVolumeMapper::GetBlendModeFromName(const char* name)
 {
-  for (int mode = COMPOSITE_BLEND; mode <= AVERAGE_INTENSITY_BLEND; ++mode)
-  {
-    if (name && std::string(name) == GetBlendModeName(mode))
-    {
-      return mode;
-    }
-  }
-  return -1;
+  return FromName(
+    name, COMPOSITE_BLEND, AVERAGE_INTENSITY_BLEND, &vtkPTVolumeMapper::GetBlendModeName);
 }
 
 int vtkPTVolumeMapper::GetMethodFromName(const char* name)
 {
-  for (int method = CLASSIC; method <= EXACT; ++method)
-  {
-    if (name && std::string(name) == GetMethodName(method))
-    {
-      return method;
-    }
-  }
-  return -1;
+  return FromName(name, CLASSIC, EXACT, &vtkPTVolumeMapper::GetMethodName);
 }
 
 //------------------------------------------------------------------------------
