@@ -318,6 +318,29 @@
           A-buffer memory budget and was drawn again in MPVO order.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="LastOrderVerified"
+                         label="Last Order Verified"
+                         command="GetLastOrderVerified"
+                         information_only="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          On when Automatic drew the last frame of a non-convex (or cyclic)
+          mesh in MPVO order and the per-pixel check found every pixel
+          composited back to front, so the A-buffer was not needed.
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="LastNumberOfOrderViolations"
+                            label="Order Violations"
+                            command="GetLastNumberOfOrderViolations"
+                            information_only="1"
+                            panel_visibility="advanced">
+        <Documentation>
+          Pixels where the last frame's order check found fragments out of
+          order by more than 0.5/255 of opacity (the frame was then drawn
+          again through the A-buffer); 0 when it passed or did not run.
+        </Documentation>
+      </IdTypeVectorProperty>
       <IdTypeVectorProperty name="NumberOfTetrahedra"
                             label="Tetrahedra"
                             command="GetNumberOfTetrahedra"
@@ -332,7 +355,8 @@
                             panel_visibility="advanced">
         <Documentation>
           Cells in visibility cycles found by the last MPVO traversal (no
-          cell order is right for them; Automatic then uses the A-buffer).
+          cell order is right for them; Automatic then checks the order per
+          pixel and uses the A-buffer where the check fails).
         </Documentation>
       </IdTypeVectorProperty>
       <DoubleVectorProperty name="LastSortTime"
@@ -474,6 +498,8 @@
               <Property name="MaximumImageSampleDistance" />
               <Property name="LastOrderingUsed" />
               <Property name="LastFrameFellBack" />
+              <Property name="LastOrderVerified" />
+              <Property name="LastNumberOfOrderViolations" />
               <Property name="NumberOfTetrahedra" />
               <Property name="LastNumberOfCellsInCycles" />
               <Property name="LastSortTime" />
@@ -543,6 +569,8 @@
               <Property name="MaximumImageSampleDistance" />
               <Property name="LastOrderingUsed" />
               <Property name="LastFrameFellBack" />
+              <Property name="LastOrderVerified" />
+              <Property name="LastNumberOfOrderViolations" />
               <Property name="NumberOfTetrahedra" />
               <Property name="LastNumberOfCellsInCycles" />
               <Property name="LastSortTime" />

@@ -93,7 +93,8 @@ def panel():
     ours = ["Method", "BlendMode", "AverageIPScalarRange", "IntegrationForm", "OpacityModel",
             "Ordering", "ABufferMemoryBudget", "CellScalarsToPoints", "AutoAdjustSampleDistances",
             "ImageSampleDistance", "MinimumImageSampleDistance", "MaximumImageSampleDistance",
-            "LastOrderingUsed", "LastFrameFellBack", "NumberOfTetrahedra",
+            "LastOrderingUsed", "LastFrameFellBack", "LastOrderVerified",
+            "LastNumberOfOrderViolations", "NumberOfTetrahedra",
             "LastNumberOfCellsInCycles", "LastSortTime", "LastDecomposeTime", "LastDrawTime",
             "LastRenderTime", "LastImageSampleDistance"]
     check(groups.get("SelectMapper") == [GROUP], "Select Mapper is in ParaView's group '%s'" % GROUP)
@@ -160,6 +161,16 @@ def panel():
     check(display.GetPropertyValue("LastOrderingUsed") == "MPVO", "after MPVO: Last Ordering Used MPVO")
     check(display.GetPropertyValue("LastNumberOfCellsInCycles") == 0,
           "the Wavelet's tetrahedra have no visibility cycles")
+    # Automatic on a convex mesh: plain MPVO, no order check ran.
+    display.Ordering = "Automatic"
+    Render(view)
+    display.UpdatePropertyInformation()
+    verified = display.GetPropertyValue("LastOrderVerified")
+    violations = display.GetPropertyValue("LastNumberOfOrderViolations")
+    check(verified == int(mapper.GetLastOrderVerified()) and verified == 0 and
+          violations == mapper.GetLastNumberOfOrderViolations() == 0,
+          "Last Order Verified %s, Order Violations %s: as the mapper's, no check on a convex mesh"
+          % (verified, violations))
 
 
 LoadPlugin(args.plugin, remote=False, ns=globals())
