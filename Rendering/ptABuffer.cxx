@@ -39,7 +39,7 @@ vtkShaderProgram* ABuffer::ReadyProgram(
   else
   {
     vtkShaderProgram::Substitute(fs, "//PT::Output::Dec",
-      "//VTK::Output::Dec\n#define PT_OUTPUT(c, key, entry, exit) gl_FragData[0] = c");
+      "//VTK::Output::Dec\n#define PT_OUTPUT(c, key, entry, exit, depthError) gl_FragData[0] = c");
   }
   return renWin->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
 }

@@ -36,7 +36,7 @@ public:
 
   /**
    * The program of a pass's shaders, bound, with the fragment shader's
-   * PT_OUTPUT(colour, key, entry, exit) bound to appending to the A-buffer
+   * PT_OUTPUT(colour, key, entry, exit, depthError) bound to appending to the A-buffer
    * (abuffer; needs GLSL 4.30), else to blending into the colour buffer,
    * and checking the order too while an OrderCheck is begun
    * (ptOrderCheck.h); nullptr when it does not build.

@@ -6,6 +6,7 @@
 #include "ptOrderCheckFS.h"
 
 #include <cstring>
+#include <limits>
 
 namespace pt
 {
@@ -15,7 +16,10 @@ thread_local const OrderCheck* OrderCheck::Active = nullptr;
 //------------------------------------------------------------------------------
 // The check compares each fragment with the fragments its pixel composited
 // before it, so those must have run their check before it: in primitive
-// order. Blending is ordered by OpenGL, image atomics are not, except:
+// order. Blending is ordered by OpenGL, and so is framebuffer fetch
+// (GL_EXT_shader_framebuffer_fetch: a fragment reads the values the
+// fragments before it in primitive order left); image atomics are not,
+// except:
 //  - with GL_ARB_fragment_shader_interlock, whose pixel_interlock_ordered
 //    critical section runs the overlapping fragments of a pixel one at a
 //    time in primitive order;
@@ -38,6 +42,10 @@ OrderCheck::Guarantee OrderCheck::GetGuarantee()
   {
     return Guarantee::None;
   }
+  if (GLEW_EXT_shader_framebuffer_fetch)
+  {
+    return Guarantee::FramebufferFetch;
+  }
   if (GLEW_ARB_fragment_shader_interlock)
   {
     return Guarantee::Interlock;
@@ -54,6 +62,8 @@ const char* OrderCheck::GetGuaranteeName(Guarantee guarantee)
 {
   switch (guarantee)
   {
+    case Guarantee::FramebufferFetch:
+      return "framebuffer fetch";
     case Guarantee::Interlock:
       return "fragment shader interlock";
     case Guarantee::Llvmpipe:
@@ -76,36 +86,58 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee)
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
     glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_READ);
   }
-  if (this->Size[0] != width || this->Size[1] != height)
+  const bool fetch = guarantee == Guarantee::FramebufferFetch;
+  if (this->Size[0] != width || this->Size[1] != height || (fetch != (this->FetchTexture != 0)))
   {
-    if (this->Images[0])
+    this->ReleaseStorage();
+    if (fetch)
     {
-      glDeleteTextures(2, this->Images);
+      glGenTextures(1, &this->FetchTexture);
+      glBindTexture(GL_TEXTURE_2D, this->FetchTexture);
+      glTexStorage2D(GL_TEXTURE_2D, 1, GL_RG32F, width, height);
     }
-    glGenTextures(2, this->Images);
-    for (GLuint image : this->Images)
+    else
     {
-      glBindTexture(GL_TEXTURE_2D, image);
-      glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, width, height);
+      glGenTextures(2, this->Images);
+      for (GLuint image : this->Images)
+      {
+        glBindTexture(GL_TEXTURE_2D, image);
+        glTexStorage2D(GL_TEXTURE_2D, 1, GL_R32UI, width, height);
+      }
     }
     glBindTexture(GL_TEXTURE_2D, 0);
     this->Size[0] = width;
     this->Size[1] = height;
   }
-  // No fragment yet: above every depth's bits; no opacity out of order.
-  const GLuint empty = 0xFFFFFFFFu;
-  glClearTexImage(this->Images[0], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
-  const GLuint none = 0;
-  glClearTexImage(this->Images[1], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &none);
   const GLuint zero = 0;
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
   glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(zero), &zero);
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
-  // Binding points 1 and 2: the A-buffer's counters use atomic binding 0
-  // and its resolve image unit 0.
+  // Atomic counter binding 1: the A-buffer's counters use binding 0.
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 1, this->Counter);
-  glBindImageTexture(1, this->Images[0], 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-  glBindImageTexture(2, this->Images[1], 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  if (fetch)
+  {
+    // The second draw buffer of the bound target, written as it is read
+    // (no blending): no fragment yet, nothing out of order.
+    glFramebufferTexture2D(
+      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, this->FetchTexture, 0);
+    const GLenum buffers[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+    glDrawBuffers(2, buffers);
+    const GLfloat empty[4] = { std::numeric_limits<float>::infinity(), 0.0f, 0.0f, 0.0f };
+    glClearBufferfv(GL_COLOR, 1, empty);
+    this->BlendWasOn = glIsEnabledi(GL_BLEND, 1) == GL_TRUE;
+    glDisablei(GL_BLEND, 1);
+  }
+  else
+  {
+    // No fragment yet: above every depth's bits; no opacity out of order.
+    const GLuint empty = 0xFFFFFFFFu;
+    glClearTexImage(this->Images[0], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
+    glClearTexImage(this->Images[1], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    // Image units 1 and 2: the A-buffer's resolve uses unit 0.
+    glBindImageTexture(1, this->Images[0], 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindImageTexture(2, this->Images[1], 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  }
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_ATOMIC_COUNTER_BARRIER_BIT);
   this->Kind = guarantee;
   Active = this;
@@ -128,8 +160,21 @@ std::uint32_t OrderCheck::Finish()
   glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(violations), &violations);
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 1, 0);
-  glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-  glBindImageTexture(2, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  if (this->Kind == Guarantee::FramebufferFetch)
+  {
+    const GLenum buffer = GL_COLOR_ATTACHMENT0;
+    glDrawBuffers(1, &buffer);
+    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, 0, 0);
+    if (this->BlendWasOn)
+    {
+      glEnablei(GL_BLEND, 1);
+    }
+  }
+  else
+  {
+    glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindImageTexture(2, 0, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  }
   return violations;
 }
 
@@ -138,12 +183,19 @@ std::uint32_t OrderCheck::Finish()
 // extension where it gives the order.
 void OrderCheck::BindOutput(std::string& vertex, std::string& fragment) const
 {
-  const bool interlock = this->Kind == Guarantee::Interlock;
   vtkShaderProgram::Substitute(vertex, "//VTK::System::Dec", "#version 430 core");
-  vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec",
-    interlock ? "#version 430 core\n#extension GL_ARB_fragment_shader_interlock : require\n"
-                "#define PT_INTERLOCK 1"
-              : "#version 430 core");
+  const char* header = "#version 430 core";
+  if (this->Kind == Guarantee::FramebufferFetch)
+  {
+    header = "#version 430 core\n#extension GL_EXT_shader_framebuffer_fetch : require\n"
+             "#define PT_FRAMEBUFFER_FETCH 1";
+  }
+  else if (this->Kind == Guarantee::Interlock)
+  {
+    header = "#version 430 core\n#extension GL_ARB_fragment_shader_interlock : require\n"
+             "#define PT_INTERLOCK 1";
+  }
+  vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec", header);
   vtkShaderProgram::Substitute(fragment, "//PT::Output::Dec", ptOrderCheckFS);
 }
 
@@ -153,15 +205,25 @@ void OrderCheck::ReleaseGraphicsResources()
   {
     Active = nullptr;
   }
+  this->ReleaseStorage();
+  if (this->Counter)
+  {
+    glDeleteBuffers(1, &this->Counter);
+    this->Counter = 0;
+  }
+}
+
+void OrderCheck::ReleaseStorage()
+{
   if (this->Images[0])
   {
     glDeleteTextures(2, this->Images);
     this->Images[0] = this->Images[1] = 0;
   }
-  if (this->Counter)
+  if (this->FetchTexture)
   {
-    glDeleteBuffers(1, &this->Counter);
-    this->Counter = 0;
+    glDeleteTextures(1, &this->FetchTexture);
+    this->FetchTexture = 0;
   }
   this->Size[0] = this->Size[1] = 0;
 }

@@ -8,16 +8,14 @@
  * entirely in front of every fragment already composited there: its exit
  * depth is at most the nearest entry depth so far. Between Begin and Finish
  * every blending drawing (ABuffer::ReadyProgram binds PT_OUTPUT to "blend +
- * check", glsl/ptOrderCheckFS.glsl) keeps that nearest entry depth per pixel
- * in an r32ui image (imageAtomicMin of the depth's bits, mapped so that they
- * order as the floats do); a fragment whose exit depth lies behind it by
- * more than half the fragment's own length is out of order (a fragment
- * truly out of order lies at least its whole length behind: the half
- * absorbs rounding on shared faces). Depths are linear, distances along the
- * view direction (not window z, which compresses far away). Putting the
- * fragments found out of order back in their places changes a pixel by at
- * most the sum of their opacities, kept per pixel in a second r32ui image
- * (imageAtomicAdd, fixed point); an atomic counter counts the pixels where
+ * check", glsl/ptOrderCheckFS.glsl) keeps that nearest entry depth per
+ * pixel; a fragment whose exit depth lies behind it by more than half the
+ * fragment's own length is out of order (a fragment truly out of order lies
+ * at least its whole length behind: the half absorbs rounding on shared
+ * faces). Depths are linear, distances along the view direction (not window
+ * z, which compresses far away). Putting the fragments found out of order
+ * back in their places changes a pixel by at most the sum of their
+ * opacities, also kept per pixel; an atomic counter counts the pixels where
  * that sum passes 0.5/255, the violations. Fragments whose output is
  * exactly zero cannot change the image and are not checked. Finish returns
  * the count: zero means the frame's image is within 0.5/255 of the one an
@@ -26,12 +24,21 @@
  *
  * The check is sound only where a pixel's fragments run their check in
  * primitive order (a false positive costs time, a false negative would be a
- * wrong image), so GetGuarantee says whether this context gives that order:
- * GL_ARB_fragment_shader_interlock (pixel_interlock_ordered), or Mesa's
- * llvmpipe, which shades each tile on one thread in primitive order (see
- * ptOrderCheck.cxx). Elsewhere the mapper keeps the A-buffer. Needs OpenGL
- * 4.3 and texture clearing (4.4 or ARB_clear_texture). Raw OpenGL, as
- * ptABuffer. Internal to the mapper.
+ * wrong image), so GetGuarantee says whether and how this context gives
+ * that order, which also decides where the two per-pixel values live:
+ *  - GL_EXT_shader_framebuffer_fetch (Mesa's llvmpipe has it): in a second
+ *    colour attachment of the bound float target (RG32F), read and written
+ *    by each fragment as framebuffer data, which the extension orders as
+ *    blending is. The cheapest: image atomics cost llvmpipe as much as the
+ *    rest of the classic fragment.
+ *  - GL_ARB_fragment_shader_interlock (pixel_interlock_ordered), or Mesa's
+ *    llvmpipe without framebuffer fetch, which shades each tile on one
+ *    thread in primitive order (see ptOrderCheck.cxx): in two r32ui images
+ *    (imageAtomicMin of the depth's bits mapped so that they order as the
+ *    floats do; imageAtomicAdd of the opacity in fixed point).
+ * Elsewhere the mapper keeps the A-buffer. Needs OpenGL 4.3 and texture
+ * clearing (4.4 or ARB_clear_texture). Raw OpenGL, as ptABuffer. Internal
+ * to the mapper.
  */
 #ifndef ptOrderCheck_h
 #define ptOrderCheck_h
@@ -50,19 +57,22 @@ public:
   /// Why a pixel's fragments run in primitive order on this context, if they do.
   enum class Guarantee
   {
-    None,      // no guarantee: the check would not be sound
-    Interlock, // GL_ARB_fragment_shader_interlock, pixel_interlock_ordered
-    Llvmpipe   // Mesa's llvmpipe: each tile on one thread, in primitive order
+    None,             // no guarantee: the check would not be sound
+    FramebufferFetch, // GL_EXT_shader_framebuffer_fetch: ordered as blending
+    Interlock,        // GL_ARB_fragment_shader_interlock, pixel_interlock_ordered
+    Llvmpipe          // Mesa's llvmpipe: each tile on one thread, in primitive order
   };
   /// The current context's guarantee (None below OpenGL 4.3).
   static Guarantee GetGuarantee();
   static const char* GetGuaranteeName(Guarantee guarantee);
 
   /**
-   * Before a drawing: the nearest-entry image for a width x height target
-   * cleared, the counter zeroed, both bound, and this check active, so that
-   * the blending programs made until Finish check (GetActive). False when
-   * guarantee is None.
+   * Before a drawing into the bound width x height float target: the
+   * per-pixel values cleared (for FramebufferFetch an attachment of that
+   * target, drawn to as its second buffer until Finish), the counter
+   * zeroed, both bound, and this check active, so that the blending
+   * programs made until Finish check (GetActive). False when guarantee is
+   * None.
    */
   bool Begin(int width, int height, Guarantee guarantee);
   /// After the drawing: the number of order violations counted; inactive again.
@@ -76,9 +86,15 @@ public:
   void ReleaseGraphicsResources();
 
 private:
+  void ReleaseStorage();
+
   static thread_local const OrderCheck* Active;
-  // r32ui, per pixel: the nearest entry depth so far; the opacity found out of order.
+  // Per pixel the nearest entry depth so far and the opacity found out of
+  // order: r32ui images (Interlock, Llvmpipe), or one RG32F texture
+  // attached to the target (FramebufferFetch).
   GLuint Images[2] = { 0, 0 };
+  GLuint FetchTexture = 0;
+  bool BlendWasOn = false; // on the second draw buffer, before Begin
   GLuint Counter = 0; // atomic counter buffer: the violations
   int Size[2] = { 0, 0 };
   Guarantee Kind = Guarantee::None;

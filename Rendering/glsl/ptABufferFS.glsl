@@ -2,7 +2,7 @@
 // fragment is appended to its pixel's list (the A-buffer the paper mentions
 // in section 2), sorted per pixel and composited by ptABufferResolveCS.
 // Included into a fragment shader in place of its output: PT_OUTPUT(c, key,
-// entry, exit) stores premultiplied colour c with sort key `key` (larger is
+// entry, exit, depthError) stores premultiplied colour c with sort key `key` (larger is
 // farther); the depths are for the order check (ptOrderCheckFS.glsl).
 layout(early_fragment_tests) in;
 
@@ -32,4 +32,4 @@ void StoreFragment(vec4 color, float key)
   nodes[index].key = key;
   nodes[index].next = atomicExchange(heads[head], index);
 }
-#define PT_OUTPUT(c, key, entry, exit) StoreFragment(c, key)
+#define PT_OUTPUT(c, key, entry, exit, depthError) StoreFragment(c, key)

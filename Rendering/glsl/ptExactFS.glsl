@@ -211,6 +211,7 @@ void main()
     next += increasing ? 1 : -1;
   }
   // The A-buffer sorts a pixel's segments by where they end: cells do not
-  // overlap. The order check takes the depths of both ends.
-  PT_OUTPUT(vec4(C, 1.0 - T), exitDepth, entryDepth, exitDepth);
+  // overlap. The order check takes the depths of both ends, found from the
+  // pixel centre itself (no error beyond rounding).
+  PT_OUTPUT(vec4(C, 1.0 - T), exitDepth, entryDepth, exitDepth, 0.0);
 }

@@ -73,12 +73,12 @@ void main()
   }
   if (blendMode == 1)
   {
-    PT_OUTPUT(vec4(max(sFront, sBack), 1.0, 0.0, 0.0), 0.0, 0.0, 0.0);
+    PT_OUTPUT(vec4(max(sFront, sBack), 1.0, 0.0, 0.0), 0.0, 0.0, 0.0, 0.0);
     return;
   }
   if (blendMode == 2)
   {
-    PT_OUTPUT(vec4(-min(sFront, sBack), 1.0, 0.0, 0.0), 0.0, 0.0, 0.0);
+    PT_OUTPUT(vec4(-min(sFront, sBack), 1.0, 0.0, 0.0), 0.0, 0.0, 0.0, 0.0);
     return;
   }
   float lo = max(min(sFront, sBack), averageRange.x);
@@ -90,7 +90,7 @@ void main()
   float ds = abs(sBack - sFront);
   if (!(ds > 0.0))
   {
-    PT_OUTPUT(vec4(segmentLength * Weighted(sFront), segmentLength, 0.0, 0.0), 0.0, 0.0, 0.0);
+    PT_OUTPUT(vec4(segmentLength * Weighted(sFront), segmentLength, 0.0, 0.0), 0.0, 0.0, 0.0, 0.0);
     return;
   }
   // Simpson's rule on each piece between opacity nodes; the mean of a n over
@@ -115,5 +115,5 @@ void main()
   }
   float inRange = segmentLength * (hi - lo) / ds;
   float mean = (hi > lo) ? sum / (6.0 * (hi - lo)) : Weighted(lo);
-  PT_OUTPUT(vec4(inRange * mean, inRange, 0.0, 0.0), 0.0, 0.0, 0.0);
+  PT_OUTPUT(vec4(inRange * mean, inRange, 0.0, 0.0), 0.0, 0.0, 0.0, 0.0);
 }

@@ -1,21 +1,29 @@
 // Verified cell order (ptOrderCheck.h): blend as usual, and check that the
 // fragment lies entirely in front of every fragment its pixel composited
 // before it. Included into a fragment shader in place of its output:
-// PT_OUTPUT(c, key, entry, exit) blends premultiplied colour c; entry and
-// exit are the fragment's linear depths (along the view direction) where
-// its ray enters and leaves the cell.
+// PT_OUTPUT(c, key, entry, exit, depthError) blends premultiplied colour c;
+// entry and exit are the fragment's linear depths (along the view
+// direction) where its ray enters and leaves the cell, each within
+// depthError of the true one.
 //VTK::Output::Dec
 // Fragments behind opaque geometry are not checked: they are not drawn.
 layout(early_fragment_tests) in;
 #ifdef PT_INTERLOCK
 layout(pixel_interlock_ordered) in;
 #endif
+#ifdef PT_FRAMEBUFFER_FETCH
+// Per pixel, as framebuffer data read and written in primitive order: the
+// nearest entry depth so far (+infinity: none yet), and the opacity of its
+// fragments found out of order.
+layout(location = 1) inout vec4 ptCheckData;
+#else
 // Per pixel the nearest entry depth so far, as ordered bits (below);
 // 0xFFFFFFFF: none yet.
 layout(binding = 1, r32ui) coherent uniform uimage2D ptNearestEntry;
 // Per pixel the opacity of its fragments found out of order, in units of
 // 2^-24.
 layout(binding = 2, r32ui) coherent uniform uimage2D ptMisorderedOpacity;
+#endif
 // Pixels whose out-of-order fragments hold more than 0.5/255 of opacity.
 layout(binding = 1, offset = 0) uniform atomic_uint ptOrderViolations;
 
@@ -32,7 +40,7 @@ float ptDepthFromBits(uint bits)
   return uintBitsToFloat((bits & 0x80000000u) != 0u ? (bits & 0x7FFFFFFFu) : ~bits);
 }
 
-void ptCheckOrder(vec4 color, float entry, float exit)
+void ptCheckOrder(vec4 color, float entry, float exit, float depthError)
 {
   // A fragment whose output is exactly zero cannot change the image, where
   // ever it lies.
@@ -40,21 +48,29 @@ void ptCheckOrder(vec4 color, float entry, float exit)
   {
     return;
   }
+#ifdef PT_FRAMEBUFFER_FETCH
+  float nearest = ptCheckData.x;
+  ptCheckData.x = min(nearest, entry + depthError);
+#else
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  uint before = imageAtomicMin(ptNearestEntry, pixel, ptOrderedBits(entry));
+  uint before = imageAtomicMin(ptNearestEntry, pixel, ptOrderedBits(entry + depthError));
   if (before == 0xFFFFFFFFu)
   {
     return;
   }
+  float nearest = ptDepthFromBits(before);
+#endif
   // Out of order? Cells do not overlap, so a fragment out of order lies
   // entirely behind one drawn before it: its exit lies at least its own
   // length (exit - entry) behind the nearest entry so far. Half that length
   // as tolerance finds every such fragment and absorbs the rounding of the
   // two depths of a shared face (different plane equations in the exact
   // method, the rasterizer's snapping and interpolation in the classic one:
-  // up to about 1e-3 of the depth on faces seen at grazing angles).
-  float nearest = ptDepthFromBits(before);
-  if (exit <= nearest + 0.5 * (exit - entry))
+  // up to about 1e-3 of the depth on faces seen at grazing angles). Depths
+  // known only within depthError are taken at the end of their range that
+  // is in order: the entry kept as the nearest at its farthest, the exit at
+  // its nearest.
+  if (exit - depthError <= nearest + 0.5 * (exit - entry))
   {
     return;
   }
@@ -65,9 +81,16 @@ void ptCheckOrder(vec4 color, float entry, float exit)
   // opacities. A pixel is a violation when that sum passes 0.5/255 (counted
   // once, as it passes); thin fragments near a cell's outline, where the
   // rounding is largest, have almost no opacity.
+#ifdef PT_FRAMEBUFFER_FETCH
+  const float threshold = 0.5 / 255.0;
+  float opacity = clamp(color.a, 0.0, 1.0);
+  float sum = ptCheckData.y;
+  ptCheckData.y = sum + opacity;
+#else
   const uint threshold = uint(0.5 / 255.0 * 16777216.0);
   uint opacity = uint(clamp(color.a, 0.0, 1.0) * 16777216.0);
   uint sum = imageAtomicAdd(ptMisorderedOpacity, pixel, opacity);
+#endif
   if (sum < threshold && sum + opacity >= threshold)
   {
     atomicCounterIncrement(ptOrderViolations);
@@ -75,7 +98,7 @@ void ptCheckOrder(vec4 color, float entry, float exit)
 }
 
 #ifdef PT_INTERLOCK
-#define PT_OUTPUT(c, key, entry, exit) beginInvocationInterlockARB(); ptCheckOrder(c, entry, exit); endInvocationInterlockARB(); gl_FragData[0] = c
+#define PT_OUTPUT(c, key, entry, exit, depthError) beginInvocationInterlockARB(); ptCheckOrder(c, entry, exit, depthError); endInvocationInterlockARB(); gl_FragData[0] = c
 #else
-#define PT_OUTPUT(c, key, entry, exit) ptCheckOrder(c, entry, exit); gl_FragData[0] = c
+#define PT_OUTPUT(c, key, entry, exit, depthError) ptCheckOrder(c, entry, exit, depthError); gl_FragData[0] = c
 #endif

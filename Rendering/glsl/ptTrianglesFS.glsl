@@ -13,5 +13,18 @@ void main()
   float alpha = clamp(vColorAlpha.a, 0.0, 1.0);
   // Linear depths of the cell's front and back, for the order check.
   vec2 depth = (parallelProjection != 0) ? vFrontBack : 1.0 / vFrontBack;
-  PT_OUTPUT(vec4(vColorAlpha.rgb * alpha, alpha), gl_FragCoord.z, depth.x, depth.y);
+  // They are interpolated over the triangle from its vertices, whose
+  // positions the rasterizer holds to 1/256 pixel (8 subpixel bits, as
+  // llvmpipe and most GPUs), so each is known within that distance times
+  // its gradient: large on slivers, where the thick vertex falls next to a
+  // corner and a face is seen almost edge on (1/depth is what is linear:
+  // d depth = d(1/depth) depth^2).
+  vec2 gradient = fwidth(vFrontBack);
+  if (parallelProjection == 0)
+  {
+    gradient *= depth * depth;
+  }
+  const float subpixel = 1.0 / 256.0;
+  float depthError = subpixel * max(gradient.x, gradient.y);
+  PT_OUTPUT(vec4(vColorAlpha.rgb * alpha, alpha), gl_FragCoord.z, depth.x, depth.y, depthError);
 }
