@@ -89,8 +89,11 @@ std::size_t ABuffer::BudgetNodes(int budgetMiB)
 
 //------------------------------------------------------------------------------
 // The order-independent mode, first pass: empty lists, zero counters.
-bool ABuffer::Begin(int width, int height, int budgetMiB, std::size_t lastFragments)
+bool ABuffer::Begin(
+  int width, int height, int budgetMiB, std::size_t lastFragments, const int region[4])
 {
+  const int whole[4] = { 0, 0, width, height };
+  std::copy(region ? region : whole, (region ? region : whole) + 4, this->Region);
   if (!this->Heads)
   {
     GLuint buffers[3];
@@ -174,14 +177,14 @@ ABuffer::Outcome ABuffer::Resolve(
   {
     return Outcome::Failed;
   }
-  const int width = this->Size[0];
-  const int height = this->Size[1];
+  const int* region = this->Region;
   renWin->GetShaderCache()->ReleaseCurrentShader();
   glUseProgram(this->ResolveProgram);
-  glUniform1i(glGetUniformLocation(this->ResolveProgram, "abufferWidth"), width);
-  glUniform1i(glGetUniformLocation(this->ResolveProgram, "abufferHeight"), height);
+  glUniform1i(glGetUniformLocation(this->ResolveProgram, "abufferWidth"), this->Size[0]);
+  glUniform4i(glGetUniformLocation(this->ResolveProgram, "region"), region[0], region[1],
+    region[0] + region[2], region[1] + region[3]);
   glBindImageTexture(0, color->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glDispatchCompute((width + 7) / 8, (height + 7) / 8, 1);
+  glDispatchCompute((region[2] + 7) / 8, (region[3] + 7) / 8, 1);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
     GL_FRAMEBUFFER_BARRIER_BIT);
   glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);

@@ -47,9 +47,12 @@ public:
   /**
    * Before a drawing into the lists: storage for a width x height target,
    * at least the last frame's fragments (lastFragments) within budgetMiB,
-   * empty lists, zero counters, bound to their binding points.
+   * empty lists, zero counters, bound to their binding points. region (x,
+   * y, width, height), when given, is the part of the target that Resolve
+   * writes (the caller scissors the drawing to it); else the whole target.
    */
-  bool Begin(int width, int height, int budgetMiB, std::size_t lastFragments);
+  bool Begin(int width, int height, int budgetMiB, std::size_t lastFragments,
+    const int region[4] = nullptr);
   /// The uniforms a drawing into the lists needs (its program bound).
   void SetUniforms(vtkShaderProgram* program) const;
 
@@ -61,8 +64,9 @@ public:
     Failed    // the resolve shader could not be built (error reported)
   };
   /**
-   * After the drawing: sort and composite every pixel's list into color
-   * (the float render target's colour texture). owner reports warnings and
+   * After the drawing: sort and composite every pixel's list in the region
+   * into color (the float render target's colour texture; the pixels
+   * outside the region are left as they are). owner reports warnings and
    * errors.
    */
   Outcome Resolve(vtkOpenGLRenderWindow* renWin, vtkTextureObject* color, int budgetMiB,
@@ -111,6 +115,7 @@ private:
   GLuint Nodes = 0;
   std::size_t Capacity = 0; // nodes
   int Size[2] = { 0, 0 };
+  int Region[4] = { 0, 0, 0, 0 }; // x, y, width, height Resolve writes
   GLuint ResolveProgram = 0;
   std::size_t Fragments = 0;
 };

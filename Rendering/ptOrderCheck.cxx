@@ -5,8 +5,11 @@
 // Shaders, embedded at build time from glsl/.
 #include "ptOrderCheckFS.h"
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
+#include <sstream>
+#include <vector>
 
 namespace pt
 {
@@ -179,6 +182,56 @@ std::uint32_t OrderCheck::Finish()
 }
 
 //------------------------------------------------------------------------------
+void OrderCheck::GetViolationRegion(int region[4]) const
+{
+  const int width = this->Size[0], height = this->Size[1];
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  // Per pixel: is its opacity out of order past the threshold?
+  std::vector<unsigned char> violated(pixels, 0);
+  if (this->FetchTexture)
+  {
+    std::vector<float> values(2 * pixels);
+    glBindTexture(GL_TEXTURE_2D, this->FetchTexture);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RG, GL_FLOAT, values.data());
+    for (std::size_t i = 0; i < pixels; ++i)
+    {
+      violated[i] = values[2 * i + 1] >= static_cast<float>(ViolationOpacity);
+    }
+  }
+  else if (this->Images[1])
+  {
+    glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
+    std::vector<GLuint> values(pixels);
+    glBindTexture(GL_TEXTURE_2D, this->Images[1]);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, values.data());
+    const GLuint threshold = static_cast<GLuint>(ViolationOpacity * 16777216.0);
+    for (std::size_t i = 0; i < pixels; ++i)
+    {
+      violated[i] = values[i] >= threshold;
+    }
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  int lo[2] = { width, height }, hi[2] = { -1, -1 };
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      if (violated[static_cast<std::size_t>(y) * width + x])
+      {
+        lo[0] = std::min(lo[0], x);
+        lo[1] = std::min(lo[1], y);
+        hi[0] = std::max(hi[0], x);
+        hi[1] = std::max(hi[1], y);
+      }
+    }
+  }
+  region[0] = hi[0] < 0 ? 0 : lo[0];
+  region[1] = hi[0] < 0 ? 0 : lo[1];
+  region[2] = hi[0] < 0 ? 0 : hi[0] - lo[0] + 1;
+  region[3] = hi[0] < 0 ? 0 : hi[1] - lo[1] + 1;
+}
+
+//------------------------------------------------------------------------------
 // GLSL 4.30 for image atomics and binding qualifiers; the interlock
 // extension where it gives the order.
 void OrderCheck::BindOutput(std::string& vertex, std::string& fragment) const
@@ -195,7 +248,10 @@ void OrderCheck::BindOutput(std::string& vertex, std::string& fragment) const
     header = "#version 430 core\n#extension GL_ARB_fragment_shader_interlock : require\n"
              "#define PT_INTERLOCK 1";
   }
-  vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec", header);
+  std::ostringstream threshold;
+  threshold.precision(9);
+  threshold << "\n#define PT_VIOLATION_OPACITY " << std::fixed << ViolationOpacity;
+  vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec", header + threshold.str());
   vtkShaderProgram::Substitute(fragment, "//PT::Output::Dec", ptOrderCheckFS);
 }
 

@@ -77,6 +77,14 @@ public:
   bool Begin(int width, int height, Guarantee guarantee);
   /// After the drawing: the number of order violations counted; inactive again.
   std::uint32_t Finish();
+  /**
+   * After a Finish that counted violations: the smallest box (x, y, width,
+   * height) holding every pixel counted, read back from the per-pixel
+   * opacities (8 or 4 bytes a pixel: only frames with violations pay it).
+   */
+  void GetViolationRegion(int region[4]) const;
+  /// The opacity out of order above which a pixel is a violation (glsl/ptOrderCheckFS.glsl).
+  static constexpr double ViolationOpacity = 0.5 / 255.0;
 
   /// The check between Begin and Finish, if any (ABuffer::ReadyProgram asks).
   static const OrderCheck* GetActive() { return Active; }

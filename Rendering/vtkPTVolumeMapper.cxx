@@ -772,11 +772,14 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
 //  1. automatic ordering on a mesh where no cell order is known right
 //     (frame.OrderIndependent): the MPVO(NC) order drawn with the order
 //     check (ptOrderCheck.h), where the context makes it sound; a frame
-//     without a violation is done, exact; after a frame with violations
-//     the check is tried again only every 16th frame of the same mesh,
-//     transfer function and size (the others go to the A-buffer);
+//     without a violation is done, exact; a frame with violations within
+//     a box of at most half the image goes on to 2. for that box only;
+//     after a larger one the check is tried again only every 16th frame of
+//     the same mesh, transfer function and size (the others go to the
+//     A-buffer whole);
 //  2. the order-independent frame, or a checked one with violations: the
-//     A-buffer, unless it overflowed for this mesh and size lately
+//     A-buffer (the whole image, or the box it repairs, scissored),
+//     unless it overflowed for this mesh and size lately
 //     (ABuffer::ShouldTry);
 //  3. cell order, when the A-buffer did not draw the frame (and no checked
 //     image is already there).
@@ -800,6 +803,7 @@ bool vtkPTVolumeMapper::DrawCells(
   this->LastFrameFellBack = false;
   this->LastOrderVerified = false;
   this->LastNumberOfOrderViolations = 0;
+  std::fill(this->LastABufferRegion, this->LastABufferRegion + 4, 0);
   // The A-buffer needs OpenGL 4.3 (shader storage buffers, compute
   // shaders); without it the frame is drawn in MPVO order.
   if (frame.OrderIndependent && !GLEW_VERSION_4_3)
@@ -828,6 +832,7 @@ bool vtkPTVolumeMapper::DrawCells(
   const bool checkFailedLately = sameKey && impl.FramesSinceFailedCheck >= 0 &&
     ++impl.FramesSinceFailedCheck < Internals::CheckRetryInterval;
   bool checkedImage = false;
+  int repair[4] = { 0, 0, frame.Size[0], frame.Size[1] }; // what the A-buffer draws
   if (this->Ordering == ORDERING_AUTOMATIC && !checkFailedLately &&
     impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee()))
   {
@@ -843,10 +848,23 @@ bool vtkPTVolumeMapper::DrawCells(
       }
       return ok;
     }
-    std::copy(checkKey, checkKey + 3, impl.FailedCheck);
-    impl.FramesSinceFailedCheck = 0;
     checkedImage = true;
+    // Where the violations are: a box of at most half the image is
+    // repaired through the A-buffer (the rest is right as checked); a
+    // larger one costs about a whole A-buffer frame on top of the check, so
+    // the frame and the next ones of this key go through it whole.
+    impl.OrderCheck.GetViolationRegion(repair);
+    if (2 * static_cast<double>(repair[2]) * repair[3] >
+      static_cast<double>(frame.Size[0]) * frame.Size[1])
+    {
+      std::copy(checkKey, checkKey + 3, impl.FailedCheck);
+      impl.FramesSinceFailedCheck = 0;
+      repair[0] = repair[1] = 0;
+      repair[2] = frame.Size[0];
+      repair[3] = frame.Size[1];
+    }
   }
+  const bool repairing = checkedImage && (repair[2] < frame.Size[0] || repair[3] < frame.Size[1]);
 
   // 2. The A-buffer; a second try when the lists outgrew their storage but
   // the budget allows more.
@@ -856,7 +874,7 @@ bool vtkPTVolumeMapper::DrawCells(
     meshStamp, colorStamp, frame.Size[0], frame.Size[1], this->ABufferMemoryBudget);
   bool resolved = false;
   bool overflowed = false;
-  if (tryLists && checkedImage)
+  if (tryLists && checkedImage && !repairing)
   {
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
   }
@@ -864,12 +882,19 @@ bool vtkPTVolumeMapper::DrawCells(
        tryLists && !resolved && !overflowed && !this->LastRenderAborted && attempt < 2; ++attempt)
   {
     if (!impl.ABuffer.Begin(frame.Size[0], frame.Size[1], this->ABufferMemoryBudget,
-          static_cast<std::size_t>(this->LastABufferFragments)))
+          static_cast<std::size_t>(this->LastABufferFragments), repair))
     {
       break;
     }
     ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    ok = draw(&impl.ABuffer);
+    {
+      // Only the repaired box's fragments go to the lists.
+      vtkOpenGLState::ScopedglScissor scissor(ostate);
+      ostate->vtkglScissor(repair[0], repair[1], repair[2], repair[3]);
+      ostate->vtkglEnable(GL_SCISSOR_TEST);
+      ok = draw(&impl.ABuffer);
+      ostate->vtkglDisable(GL_SCISSOR_TEST);
+    }
     ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     if (ok && !this->LastRenderAborted)
     {
@@ -884,6 +909,7 @@ bool vtkPTVolumeMapper::DrawCells(
   {
     impl.ABuffer.ForgetOverflow();
     this->LastOrderingUsed = ORDERING_ORDER_INDEPENDENT;
+    std::copy(repair, repair + 4, this->LastABufferRegion);
     return ok;
   }
   if (overflowed)

@@ -201,14 +201,17 @@ public:
    * acyclic mesh. When the mesh is not convex or the order has cycles (no
    * cell order is known right everywhere), the MPVONC order is drawn with a
    * per-pixel check in the same pass that every fragment lies in front of
-   * all those its pixel composited before it (GetLastOrderVerified); only a
-   * frame where the check counts a violation is drawn again through the
-   * order-independent A-buffer, and the next 15 frames of that mesh,
-   * transfer function and size go to the A-buffer without checking (a
-   * failed check costs a drawing). The check needs OpenGL 4.3 and a context
-   * that runs a pixel's fragments in primitive order
-   * (GL_ARB_fragment_shader_interlock, or Mesa's llvmpipe); elsewhere such
-   * a mesh goes through the A-buffer every frame.
+   * all those its pixel composited before it (GetLastOrderVerified); where
+   * the check counts violations, the box around them is drawn again
+   * through the order-independent A-buffer (GetLastABufferRegion), the
+   * rest of the image stays as checked. When that box covers more than
+   * half the image the whole frame goes through the A-buffer instead, and
+   * so do the next 15 frames of that mesh, transfer function and size,
+   * without checking (a failed check costs a drawing). The check needs
+   * OpenGL 4.3 and a context that runs a pixel's fragments in primitive
+   * order (GL_EXT_shader_framebuffer_fetch, GL_ARB_fragment_shader_interlock,
+   * or Mesa's llvmpipe); elsewhere such a mesh goes through the A-buffer
+   * every frame.
    * GetLastOrderingUsed() says which one drew the last frame.
    * ORDERING_CENTROID: centroid distance (vtkPTCellCentroidSort), fast and
    * approximate. ORDERING_MPVO: Williams' MPVO, exact for convex acyclic
@@ -251,6 +254,13 @@ public:
   /// Fragments the last frame's order check found behind what their pixel had composited
   /// (0 when the last frame ran no check).
   vtkIdType GetLastNumberOfOrderViolations() const { return this->LastNumberOfOrderViolations; }
+  /**
+   * The part of the last frame's image (x, y, width, height, in its pixels)
+   * that the A-buffer drew: the whole image for an order-independent frame,
+   * the box around the violations for a checked frame it repaired, zero
+   * size when it drew none (or fell back to cell order).
+   */
+  vtkGetVector4Macro(LastABufferRegion, int);
 
   /**
    * A visibility sort of your own (any vtkVisibilitySort: VTK's
@@ -461,6 +471,7 @@ protected:
   bool LastFrameFellBack = false;
   bool LastOrderVerified = false;
   vtkIdType LastNumberOfOrderViolations = 0;
+  int LastABufferRegion[4] = { 0, 0, 0, 0 };
   vtkVisibilitySort* VisibilitySort = nullptr;
   vtkTypeBool AutoAdjustSampleDistances = 1;
   float ImageSampleDistance = 1.0f;

@@ -1,7 +1,9 @@
 #version 430 core
 // The order-independent mode's second pass, a compute shader (one
-// invocation a pixel): each pixel's fragments sorted front to back by key and
-// composited with "over", premultiplied, into the float colour buffer.
+// invocation a pixel of the region drawn through the lists: the whole
+// target, or the box a checked frame repairs): each pixel's fragments
+// sorted front to back by key and composited with "over", premultiplied,
+// into the float colour buffer.
 // Pixels with more than PT_MAX_FRAGMENTS fragments are counted
 // (pixelsTruncated): the mapper then draws the frame in cell order instead.
 // A compute pass, not a full-screen draw: on llvmpipe a fragment pass
@@ -9,15 +11,15 @@
 #define PT_MAX_FRAGMENTS 384
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(rgba32f, binding = 0) uniform writeonly image2D volumeColor;
-uniform int abufferHeight;
+uniform ivec4 region; // x0, y0, x1, y1 (exclusive)
 
 //PT::ABuffer::Dec
 uniform int abufferWidth;
 
 void main()
 {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-  if (pixel.x >= abufferWidth || pixel.y >= abufferHeight)
+  ivec2 pixel = region.xy + ivec2(gl_GlobalInvocationID.xy);
+  if (pixel.x >= region.z || pixel.y >= region.w)
   {
     return;
   }

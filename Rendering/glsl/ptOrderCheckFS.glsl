@@ -24,7 +24,8 @@ layout(binding = 1, r32ui) coherent uniform uimage2D ptNearestEntry;
 // 2^-24.
 layout(binding = 2, r32ui) coherent uniform uimage2D ptMisorderedOpacity;
 #endif
-// Pixels whose out-of-order fragments hold more than 0.5/255 of opacity.
+// Pixels whose out-of-order fragments hold more than PT_VIOLATION_OPACITY
+// (0.5/255, defined by OrderCheck::BindOutput) of opacity.
 layout(binding = 1, offset = 0) uniform atomic_uint ptOrderViolations;
 
 // Float bits mapped so that they order as uints as the floats do, negative
@@ -82,12 +83,12 @@ void ptCheckOrder(vec4 color, float entry, float exit, float depthError)
   // once, as it passes); thin fragments near a cell's outline, where the
   // rounding is largest, have almost no opacity.
 #ifdef PT_FRAMEBUFFER_FETCH
-  const float threshold = 0.5 / 255.0;
+  const float threshold = PT_VIOLATION_OPACITY;
   float opacity = clamp(color.a, 0.0, 1.0);
   float sum = ptCheckData.y;
   ptCheckData.y = sum + opacity;
 #else
-  const uint threshold = uint(0.5 / 255.0 * 16777216.0);
+  const uint threshold = uint(PT_VIOLATION_OPACITY * 16777216.0);
   uint opacity = uint(clamp(color.a, 0.0, 1.0) * 16777216.0);
   uint sum = imageAtomicAdd(ptMisorderedOpacity, pixel, opacity);
 #endif

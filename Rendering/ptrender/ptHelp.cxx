@@ -68,10 +68,12 @@ optional. camera.json needs position, focal_point, view_up, and view_angle
   --sort automatic|centroid|mpvo|order-independent
                       visibility ordering (default automatic: MPVO; when the
                       mesh is not convex or the order has cycles, MPVO checked
-                      per pixel in the same pass, and the A-buffer only for a
-                      frame where the check finds a fragment out of order;
-                      --frames reports the one used, order_verified and
-                      order_violations).
+                      per pixel in the same pass, and the A-buffer only for
+                      the box around the pixels where the check finds
+                      fragments out of order (the whole frame when that box
+                      is over half of it); --frames reports the one used,
+                      order_verified, order_violations and abuffer_region:
+                      x, y, width, height of what the A-buffer drew).
   --blend composite|maximum|minimum|average
                       blend mode (default composite), as vtkVolumeMapper's and
                       ParaView's "Blend Mode": maximum / minimum intensity

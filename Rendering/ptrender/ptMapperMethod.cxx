@@ -205,6 +205,8 @@ std::string MapperMethod::FramesLine(int frames) const
   // Automatic ordering's check of the MPVO order, from the last frame.
   line["order_verified"] = mapper->GetLastOrderVerified();
   line["order_violations"] = mapper->GetLastNumberOfOrderViolations();
+  const int* region = mapper->GetLastABufferRegion();
+  line["abuffer_region"] = { region[0], region[1], region[2], region[3] };
   line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
 }

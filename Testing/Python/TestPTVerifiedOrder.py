@@ -2,8 +2,9 @@
 
 Automatic ordering draws a non-convex (or cyclic) mesh in MPVO(NC) order with
 a per-pixel check, in the same pass, that every fragment lies in front of
-all its pixel composited before it, and draws the frame again through the
-order-independent A-buffer only when the check counts a violation.
+all its pixel composited before it, and draws again through the
+order-independent A-buffer only the box around the pixels where the check
+counts violations.
 
 Constructed meshes where MPVONC is known to be wrong (a U with a body in its
 mouth, two interlocking C shapes, a view along a concavity; after Williams
@@ -11,9 +12,13 @@ mouth, two interlocking C shapes, a view along a concavity; after Williams
   - the case is one: on at least one of its views MPVO's image differs from
     the A-buffer's by more than 1/255;
   - (a) wherever it does, the check counts violations, so that the A-buffer
-    draws the frame (ordering used: order-independent);
+    draws (ordering used: order-independent);
   - (b) on every view automatic's float image (CaptureVolumeImage) equals
-    the A-buffer's within 1/255.
+    the A-buffer's within 1/255;
+  - (c) a frame with violations reports the part of its image the A-buffer
+    drew (GetLastABufferRegion), a box inside the image holding every
+    violation; at least one view is repaired in a box smaller than the
+    image (the rest kept as checked), and (b) holds there too.
 An A-buffer over its budget (1 MiB): the frame that overflows warns and is
 drawn in MPVO order (reported as such, GetLastFrameFellBack), the next
 frames of the same mesh, size and budget go to MPVO order without trying the
@@ -23,8 +28,8 @@ bluntfin, comb; each skipped with a message when absent), both methods, one
 view: automatic equals the A-buffer within 1/255; printed: whether the order
 was verified and how many violations the check counted.
 The check needs a context that runs a pixel's fragments in primitive order
-(llvmpipe, or fragment shader interlock); elsewhere automatic keeps the
-A-buffer, which (b) still asserts.
+(framebuffer fetch, fragment shader interlock, or llvmpipe); elsewhere
+automatic keeps the A-buffer, which (b) still asserts.
 """
 import argparse
 import math
@@ -46,6 +51,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (OpenGL factories)
 M = pt.vtkPTVolumeMapper
 TOLERANCE = 1.0 / 255 + 1e-9
 failures = []
+repaired_in_box = []  # views whose violations the A-buffer repaired in a box smaller than the image
 
 
 def check(ok, what):
@@ -204,10 +210,18 @@ def compare(name, view, method):
     auto, automatic = view.render(method, M.ORDERING_AUTOMATIC)
     d_mpvo = np.abs(mpvo - oit).max()
     d_auto = np.abs(auto - oit).max()
+    region = automatic.GetLastABufferRegion()
     print("      %s: max |mpvo - A-buffer| %.4f; automatic: verified %s, %d violations, used %s, "
-          "max |automatic - A-buffer| %.5f"
+          "A-buffer region %s, max |automatic - A-buffer| %.5f"
           % (label, d_mpvo, automatic.GetLastOrderVerified(), automatic.GetLastNumberOfOrderViolations(),
-             M.GetOrderingName(automatic.GetLastOrderingUsed()), d_auto))
+             M.GetOrderingName(automatic.GetLastOrderingUsed()), region, d_auto))
+    if automatic.GetLastOrderingUsed() == M.ORDERING_ORDER_INDEPENDENT:
+        w, h = view.window.GetSize()
+        check(region[2] > 0 and region[3] > 0 and region[0] >= 0 and region[1] >= 0 and
+              region[0] + region[2] <= w and region[1] + region[3] <= h,
+              label + ": the A-buffer's region is a box inside the image")
+        if region[2] * region[3] < w * h:
+            repaired_in_box.append(label)
     check(d_auto <= TOLERANCE, label + ": automatic's image equals the A-buffer's (max 1/255)")
     if automatic.GetLastOrderVerified():
         check(automatic.GetLastOrderingUsed() == M.ORDERING_MPVO and
@@ -278,6 +292,9 @@ def main():
                           "A-buffer draws" % (label, M.GetMethodName(method)))
             check(wrong > 0, "%s, %s: MPVONC is wrong on %d of its %d views (a case where it fails)"
                   % (name, M.GetMethodName(method), wrong, len(directions)))
+
+    print("      repaired in a box smaller than the image: %d views" % len(repaired_in_box))
+    check(len(repaired_in_box) > 0, "(c) some views are repaired in a box, the rest of the image as checked")
 
     overflow(constructed[0][1], 2 * args.size)
 
