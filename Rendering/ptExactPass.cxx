@@ -311,7 +311,7 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   std::string fragment = this->FragmentShader ? this->FragmentShader : ptExactFS;
   vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec",
     "#define PT_CELL_CHUNKS " + std::to_string(std::max(1, this->NumberOfChunks)) + "\n" +
-      ptCellRayFS);
+      (this->LinearTau ? "#define PT_LINEAR_TAU 1\n" : "") + ptCellRayFS);
   vtkShaderProgram* program =
     ABuffer::ReadyProgram(renWin, ptExactVS, fragment.c_str(), abuffer != nullptr);
   if (!program)
@@ -327,7 +327,6 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   // over a cell either way, and 1e-300 would be 0 (a division by zero).
   program->SetUniformf("unitDistance",
     static_cast<float>(std::min(std::max(mesh.Transfer.GetUnitDistance(), 1e-30), 1e30)));
-  program->SetUniformi("opacityModel", this->LinearTau ? 1 : 0);
   program->SetUniformf("maximumOpacity", static_cast<float>(TransferFunction::MaximumOpacity));
 
   // Every sampler bound: those of absent chunks to the first one's unit

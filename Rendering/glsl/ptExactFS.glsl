@@ -14,6 +14,11 @@
 //   E = c0 - c1 exp(-D(h)) + (c1 - c0)/h * integral_0^h exp(-D(x)) dx,
 // whose smooth integrand is integrated by Gauss-Legendre quadrature on
 // sub-intervals of optical depth at most 1.
+//
+// llvmpipe runs both sides of every branch for every fragment (masked), an
+// untaken one too, so choices known per draw are made at compile time
+// (PT_LINEAR_TAU: the opacity model, defined by ExactPass::Begin) and
+// per-fragment ones avoid fetching on both sides.
 flat in int vCell;
 
 // The pixel ray's segment through the cell: CellSegment (ptCellRayFS.glsl).
@@ -22,7 +27,6 @@ uniform samplerBuffer tfScalars;   // control points (union of colour and opacit
 uniform samplerBuffer tfValues;    // r, g, b, opacity at each control point
 uniform int tfCount;
 uniform float unitDistance;
-uniform int opacityModel;          // 0: tau = -ln(1 - a)/d, 1: tau = a/d
 uniform float maximumOpacity;
 //PT::Output::Dec
 
@@ -52,26 +56,26 @@ float MeanLog1p(float z)
 float Extinction(float a)
 {
   a = clamp(a, 0.0, 1.0);
-  if (opacityModel == 1)
-  {
-    return a / unitDistance;
-  }
-  return MinusLog1m(min(a, maximumOpacity)) / unitDistance;
+#ifdef PT_LINEAR_TAU
+  return a / unitDistance; // tau = a / d
+#else
+  return MinusLog1m(min(a, maximumOpacity)) / unitDistance; // tau = -ln(1 - a) / d
+#endif
 }
 
 // Optical depth from 0 to x on a piece of length h with opacity a0 -> a1.
 float OpticalDepth(float x, float h, float a0, float a1, float tau0, float tau1)
 {
   float t = x / h;
-  if (opacityModel == 1)
-  {
-    // tau linear in x.
-    return x * (tau0 + 0.5 * t * (tau1 - tau0));
-  }
+#ifdef PT_LINEAR_TAU
+  // tau linear in x.
+  return x * (tau0 + 0.5 * t * (tau1 - tau0));
+#else
   // tau = -ln(u)/d with u = 1 - a linear in x, u0 = 1 - a0:
   // D(x) = (x/d) (-ln u0 - mean of ln(u/u0) over [0, x]), in a form that
   // keeps its digits for small opacities and small changes of opacity.
   return x * (tau0 - MeanLog1p(-(a1 - a0) * t / (1.0 - a0)) / unitDistance);
+#endif
 }
 
 // Front-to-back composite of one piece: colour c0 -> c1, opacity a0 -> a1
@@ -145,21 +149,17 @@ int Interval(float s)
   return lo - 1;
 }
 
-// The transfer function at s, known to lie in interval k (constant beyond the ends).
+// The transfer function at s, known to lie in interval k (constant beyond
+// the ends, where the clamps make both points the end one); at a control
+// point s_j of interval j - 1 or j, exactly its value (t is 1 or 0).
 vec4 EvaluateIn(int k, float s)
 {
-  if (k < 0)
-  {
-    return texelFetch(tfValues, 0);
-  }
-  if (k >= tfCount - 1)
-  {
-    return texelFetch(tfValues, tfCount - 1);
-  }
-  float s0 = texelFetch(tfScalars, k).r;
-  float s1 = texelFetch(tfScalars, k + 1).r;
+  int j0 = clamp(k, 0, tfCount - 1);
+  int j1 = min(j0 + 1, tfCount - 1);
+  float s0 = texelFetch(tfScalars, j0).r;
+  float s1 = texelFetch(tfScalars, j1).r;
   float t = (s1 > s0) ? clamp((s - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
-  return mix(texelFetch(tfValues, k), texelFetch(tfValues, k + 1), t);
+  return mix(texelFetch(tfValues, j0), texelFetch(tfValues, j1), t);
 }
 
 void main()
@@ -199,7 +199,7 @@ void main()
       }
     }
     // Between control points next - 1 and next (increasing), or next and next + 1.
-    vec4 vB = atNode ? texelFetch(tfValues, next) : EvaluateIn(increasing ? next - 1 : next, sB);
+    vec4 vB = EvaluateIn(increasing ? next - 1 : next, sB);
     float h = (abs(ds) > 0.0) ? length * abs((sB - sA) / ds) : length;
     IntegratePiece(h, vA.rgb, vB.rgb, vA.a, vB.a, C, T);
     if (!atNode || T < 1e-7)
