@@ -1,6 +1,7 @@
 set(classes
   vtkPTBinaryStarSource
   vtkPTCellCentroidSort
+  vtkPTGridBarsSource
   vtkPTMPVOSort
   vtkPTTetrahedralize)
 

@@ -1,7 +1,7 @@
 # Tests of the Filters module (vtkPTTetrahedralize, vtkPTBinaryStarSource,
 # ptCheckerboard.h, ptTetrahedralMesh.h): plain executables, no OpenGL.
 foreach (test IN ITEMS FiltersTestCheckerboard FiltersTestStructured FiltersTestBinaryStar
-    FiltersTestTetrahedralMesh)
+    FiltersTestTetrahedralMesh FiltersTestGridBars)
   pt_add_cxx_test(NAME ${test} SOURCES ${test}.cxx LABELS filters)
 endforeach ()
 
