@@ -11,6 +11,7 @@
 #include "ptRenderTarget.h"
 #include "ptTetrahedralMesh.h"
 
+#include "vtkActor.h"
 #include "vtkCellTypes.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -24,9 +25,12 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkPTCellCentroidSort.h"
+#include "vtkPTGridBarsSource.h"
 #include "vtkPTMPVOSort.h"
 #include "vtkPTTetrahedralize.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -79,6 +83,10 @@ struct vtkPTVolumeMapper::Internals
   std::string LastInputError; // InputError: the message and the state it was said in
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   vtkWindow* Context = nullptr;
+  // SetGridBars: the bars as an opaque actor of the mapper's own.
+  vtkNew<vtkPTGridBarsSource> GridBarsSource;
+  vtkNew<vtkPolyDataMapper> GridBarsMapper;
+  vtkNew<vtkActor> GridBarsActor;
 
   // --- AutoAdjustSampleDistances: the last frame's time per renderer and
   // volume (a mapper may draw several), as VTK's ray-cast mapper keeps them.
@@ -152,6 +160,8 @@ vtkStandardNewMacro(vtkPTVolumeMapper);
 vtkPTVolumeMapper::vtkPTVolumeMapper()
   : Impl(new Internals)
 {
+  this->Impl->GridBarsMapper->SetInputConnection(this->Impl->GridBarsSource->GetOutputPort());
+  this->Impl->GridBarsActor->SetMapper(this->Impl->GridBarsMapper);
 }
 
 vtkPTVolumeMapper::~vtkPTVolumeMapper()
@@ -268,6 +278,8 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkNew<vtkTimerLog> frameTimer;
   frameTimer->StartTimer();
   impl.Mesh.UpdateWorldPoints(vol->GetMatrix());
+  // Opaque grid bars first: the volume below ends at their depth.
+  this->DrawGridBars(ren, vol);
 
   // The frame: the camera's view and the viewport, once (section 2.3), and
   // the pixel grid it is drawn on (AutoAdjustSampleDistances).
@@ -718,6 +730,41 @@ vtkOpenGLRenderWindow* vtkPTVolumeMapper::UseWindowOf(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
+// The paper's grid bars (section 4) as an opaque actor drawn into the
+// window before the volume, so that the scene's depth the passes read has
+// them: one path for bars and for every other opaque prop.
+void vtkPTVolumeMapper::DrawGridBars(vtkRenderer* ren, vtkVolume* vol)
+{
+  if (this->GridBars <= 0 || !(this->GridBarsWidth > 0.0))
+  {
+    return;
+  }
+  vtkOpenGLRenderWindow* renWin = this->UseWindowOf(ren);
+  if (!renWin)
+  {
+    return;
+  }
+  Internals& impl = *this->Impl;
+  const double* bounds = this->GetBounds();
+  if (!vtkMath::AreBoundsInitialized(bounds))
+  {
+    return;
+  }
+  impl.GridBarsSource->SetBounds(const_cast<double*>(bounds));
+  impl.GridBarsSource->SetNumberOfPlanes(this->GridBars);
+  impl.GridBarsSource->SetWidth(this->GridBarsWidth);
+  impl.GridBarsActor->GetProperty()->SetColor(this->GridBarsColor);
+  impl.GridBarsActor->SetUserMatrix(vol->GetMatrix());
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  impl.GridBarsActor->RenderOpaqueGeometry(ren);
+}
+
+//------------------------------------------------------------------------------
 // Section 2.6: the cells drawn into a float RGBA buffer, testing against the
 // depth of the opaque geometry already drawn, then that buffer composited
 // over the render window.
@@ -1048,6 +1095,7 @@ void vtkPTVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.IntensityResolve.ReleaseGraphicsResources(window);
   impl.OrderCheck.ReleaseGraphicsResources();
   impl.Target.ReleaseGraphicsResources(window);
+  impl.GridBarsActor->ReleaseGraphicsResources(window);
   impl.Context = nullptr;
 }
 
@@ -1090,6 +1138,9 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Last frame: " << (this->LastRenderInteractive ? "interactive" : "still")
      << ", image sample distance " << this->LastImageSampleDistance << ", image "
      << this->LastImageSize[0] << " x " << this->LastImageSize[1] << "\n";
+  os << indent << "GridBars: " << this->GridBars << " planes, colour " << this->GridBarsColor[0]
+     << " " << this->GridBarsColor[1] << " " << this->GridBarsColor[2] << ", width "
+     << this->GridBarsWidth << " of the diagonal\n";
   os << indent << "Last stage times (s): sort " << this->LastSortTime << ", decompose "
      << this->LastDecomposeTime << ", draw " << this->LastDrawTime << ", total "
      << this->LastRenderTime << "\n";

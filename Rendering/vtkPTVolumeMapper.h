@@ -326,6 +326,32 @@ public:
   vtkGetMacro(LastRenderInteractive, bool);
 
   /**
+   * Grid bars (the paper's section 4): thin opaque boxes along the input's
+   * bounding box and GridBars evenly spaced planes per axis between its
+   * faces, on the grid lines of those planes (vtkPTGridBarsSource; 0, the
+   * default, draws none; at most 100). The mapper draws them at the start
+   * of its Render, in the volume's coordinates (its matrix), as a vtkActor
+   * lit by the renderer's lights with a vtkProperty of colour
+   * GridBarsColor (default white) and its other defaults, into the
+   * window's colour and depth: the same path as every opaque actor, so the
+   * volume ends at their surfaces exactly as it ends at any opaque
+   * geometry (EXACT and the intensity modes: each segment stops at the
+   * scene's depth; CLASSIC: its triangles depth tested against it). A bar's
+   * side is GridBarsWidth x the bounds' diagonal (default 0.005). They are
+   * drawn while the input renders at all (not for an input error), also in
+   * interactive frames, at the window's full resolution. The bounds are
+   * GetBounds(): the data this mapper renders (in parallel, each process's
+   * own piece). The bars reach half a side past the bounds, which VTK's
+   * ResetCameraClippingRange leaves room for.
+   */
+  vtkSetClampMacro(GridBars, int, 0, 100);
+  vtkGetMacro(GridBars, int);
+  vtkSetVector3Macro(GridBarsColor, double);
+  vtkGetVector3Macro(GridBarsColor, double);
+  vtkSetClampMacro(GridBarsWidth, double, 0.0, 1.0);
+  vtkGetMacro(GridBarsWidth, double);
+
+  /**
    * When on, the draw stage ends with glFinish so that GetLastDrawTime
    * measures the rasterization too (off by default: it stalls the pipeline).
    */
@@ -469,6 +495,9 @@ protected:
   float LastImageSampleDistance = 1.0f;
   int LastImageSize[2] = { 0, 0 };
   bool LastRenderInteractive = false;
+  int GridBars = 0;
+  double GridBarsColor[3] = { 1.0, 1.0, 1.0 };
+  double GridBarsWidth = 0.005;
 
   double LastSortTime = 0;
   double LastDecomposeTime = 0;
@@ -497,6 +526,8 @@ protected:
   void SetCellCounts(const pt::CellCounts& counts);
   int FillInputPortInformation(int port, vtkInformation* info) override;
   vtkOpenGLRenderWindow* UseWindowOf(vtkRenderer* ren);
+  /// The grid bars (SetGridBars) into the window's colour and depth, before the volume.
+  void DrawGridBars(vtkRenderer* ren, vtkVolume* vol);
   /**
    * The intensity blend modes' frame, after the mesh and the colours are up
    * to date: no sort, the exact method's primitives reduced by

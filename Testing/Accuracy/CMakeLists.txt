@@ -24,7 +24,9 @@ foreach (scene IN ITEMS
     bluntfin          # PT_DATA_DIR/bluntfin_tets_merged.vtu, Density
     comb              # PT_DATA_DIR/comb_tets_merged.vtu, Density
     spx               # PT_DATA_DIR/spx.vtk, scalars
-    fertility)        # PT_DATA_DIR/fertility_ftetwild.vtu, heat
+    fertility         # PT_DATA_DIR/fertility_ftetwild.vtu, heat
+    grid_bars         # the built-in scene with the mapper's grid bars (the reference: the same bars as opaque geometry)
+    fertility_grid_bars) # fertility with grid bars through its volume
   add_test(NAME Accuracy_${scene}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAccuracy.py"
       --output-dir "${PT_TEST_OUTPUT_DIR}/Accuracy"

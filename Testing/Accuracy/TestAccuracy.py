@@ -46,8 +46,10 @@ builtin_clipped (both clipping planes through the mesh), builtin_wide_clipping
 (clipping range [1e-300, 1e300]),
 boundary_layer (a box with one layer of cells 1/1000 of the domain thick,
 the scalar varying across it), opaque_sphere (a vtkSphereSource actor in the
-built-in scene), and on PT_DATA_DIR: bluntfin, comb, spx, fertility (skip,
-status 125, when the file is absent).
+built-in scene), grid_bars (the built-in scene with the mapper's grid bars,
+SetGridBars; the reference's opaque layer and VTK's mapper get the same bars,
+vtkPTGridBarsSource, as an actor), and on PT_DATA_DIR: bluntfin, comb, spx,
+fertility, fertility_grid_bars (skip, status 125, when the file is absent).
 
 Run with the system Python (/usr/bin/python3, which sees vtkmodules) with
 PYTHONPATH = the build's lib/python3/site-packages, under a display (Xvfb).
@@ -133,6 +135,10 @@ class Scene:
         self.convex = convex      # convex union (what automatic ordering should find)
         self.camera = vtk.vtkCamera()
         self.actors = []          # opaque props drawn by VTK
+        # (N, width, colour): our mappers draw the grid bars themselves
+        # (SetGridBars) and get no bar actor; the others, and the
+        # reference's opaque layer, get the same bars as an actor (self.actors).
+        self.grid_bars = None
         self.notes = []
 
     def reset_clipping_range(self):
@@ -424,6 +430,35 @@ def scene_opaque_sphere(args):
     return scene
 
 
+def add_grid_bars(scene, planes, width=0.005, color=(1.0, 1.0, 0.6)):
+    """The mapper's grid bars (SetGridBars) for our methods; for the reference's opaque layer
+    and VTK's mapper, the same bars (vtkPTGridBarsSource on the mesh's bounds) as an actor with
+    the colour and the default vtkProperty the mapper's own bar actor has."""
+    bars = pt.vtkPTGridBarsSource()
+    bars.SetBounds(scene.mesh.GetBounds())
+    bars.SetNumberOfPlanes(planes)
+    bars.SetWidth(width)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(bars.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*color)
+    scene.actors.append(actor)
+    scene.grid_bars = (planes, width, color)
+    scene.notes.append("grid bars: %d planes per axis, width %g of the diagonal (%d bars)"
+                       % (planes, width, bars.GetNumberOfBars()))
+
+
+def scene_grid_bars(args):
+    # The paper's grid bars (section 4) in the built-in scene: the bars on
+    # the box's faces and two planes per axis, half inside the mesh, cut
+    # the segments of every pixel they cover.
+    scene = builtin_scene("grid_bars")
+    add_grid_bars(scene, 2, width=0.01)
+    scene.reset_clipping_range()
+    return scene
+
+
 def read_mesh(args, filename, array):
     path = os.path.join(args.data_dir, filename)
     if not os.path.isfile(path):
@@ -481,6 +516,16 @@ def scene_spx(args):
                       azimuth=30, elevation=20, size=(256, 256), zoom=1.5)
 
 
+def scene_fertility_grid_bars(args):
+    # A real non-convex mesh in the bars' lattice: the interior bars pass
+    # through the sculpture's volume.
+    scene = scene_fertility(args)
+    scene.name = "fertility_grid_bars"
+    add_grid_bars(scene, 2)
+    scene.reset_clipping_range()
+    return scene
+
+
 def scene_fertility(args):
     # heat 0 .. 1 on the genus-4 sculpture: the heat bands.
     return data_scene(args, "fertility", "fertility_ftetwild.vtu", "heat", RAMP,
@@ -509,6 +554,8 @@ SCENES = {
     "comb": scene_comb,
     "spx": scene_spx,
     "fertility": scene_fertility,
+    "grid_bars": scene_grid_bars,
+    "fertility_grid_bars": scene_fertility_grid_bars,
 }
 
 
@@ -535,10 +582,17 @@ def render_volume(scene, mapper, label):
     volume.SetMapper(mapper)
     volume.SetProperty(scene.prop)
     renderer.AddVolume(volume)
-    for actor in scene.actors:
-        renderer.AddActor(actor)
-    clipping = scene.camera.GetClippingRange()
     ours = isinstance(mapper, pt.vtkPTVolumeMapper)
+    if ours and scene.grid_bars:
+        # The mapper draws the bars (the scene's actors hold the same ones).
+        planes, width, color = scene.grid_bars
+        mapper.SetGridBars(planes)
+        mapper.SetGridBarsWidth(width)
+        mapper.SetGridBarsColor(*color)
+    else:
+        for actor in scene.actors:
+            renderer.AddActor(actor)
+    clipping = scene.camera.GetClippingRange()
     if ours:
         mapper.CaptureVolumeImageOn()
     start = time.perf_counter()
