@@ -86,3 +86,14 @@ add_test(NAME PythonPTInteractive
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTInteractive.py")
 set_tests_properties(PythonPTInteractive PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
+# The mapper's grid bars (SetGridBars, issue #14 item 4): off unchanged bit
+# for bit, the bars equal to vtkPTGridBarsSource drawn as an actor (under the
+# volume's matrix), no volume in front of a bar nearer than the mesh; both
+# methods and maximum intensity (the exact cut against the reference:
+# Accuracy_grid_bars).
+add_test(NAME PythonPTGridBars
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTGridBars.py"
+    --output-dir "${PT_TEST_OUTPUT_DIR}/GridBars")
+set_tests_properties(PythonPTGridBars PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
