@@ -13,7 +13,8 @@ const char* const Usage =
   "[--blend composite|maximum|minimum|average] "
   "[--integration exponential|linear] "
   "[--opacity-model vtk|linear-tau] [--output out.png] [--raw out.npy] [--frames N] "
-  "[--interactive [RATE]] [--background-grid] [--save-tf FILE] [--save-camera FILE] [--help]";
+  "[--interactive [RATE]] [--background-grid] [--grid-bars N] [--grid-bars-width F] "
+  "[--grid-bars-color R G B] [--save-tf FILE] [--save-camera FILE] [--help]";
 
 // Internal linkage (const): only HelpText() shows it.
 const char* const Help = R"(
@@ -91,6 +92,18 @@ optional. camera.json needs position, focal_point, view_up, and view_angle
   --background-grid   the paper's section 3 background: thin white lines every
                       32 pixels on black, behind the volume (replaces the
                       tf.json background).
+  --grid-bars N       the paper's section 4 grid bars: thin opaque boxes along
+                      the data's bounding box and N evenly spaced planes per
+                      axis between its faces (vtkPTVolumeMapper::SetGridBars;
+                      default 0, none; at most 100), drawn as opaque geometry
+                      before the volume, so that the volume ends at them. Not
+                      with --method reference. --raw stays the volume alone
+                      (over the background; the volume ends at the bars).
+  --grid-bars-width F a bar's side as a fraction of the bounds' diagonal
+                      (default 0.005).
+  --grid-bars-color R G B
+                      the bars' colour, lit by the renderer's light (default
+                      1 1 1).
 
 Output
   --size W H          image size in pixels (default 512 512).

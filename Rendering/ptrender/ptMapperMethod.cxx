@@ -112,6 +112,10 @@ void MapperMethod::ReportFirstFrame(std::ostream& report, double wallSeconds) co
   {
     report << ", " << mapper->GetNumberOfCellsBehindEye() << " cells skipped behind the eye";
   }
+  if (mapper->GetGridBars() > 0)
+  {
+    report << ", grid bars: " << mapper->GetGridBars() << " planes per axis";
+  }
   report << ")" << std::endl;
 }
 
@@ -193,6 +197,7 @@ std::string MapperMethod::FramesLine(int frames) const
   line["method"] = vtkPTVolumeMapper::GetMethodName(mapper->GetMethod());
   line["ordering"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetOrdering());
   line["blend"] = vtkPTVolumeMapper::GetBlendModeName(mapper->GetBlendMode());
+  line["grid_bars"] = mapper->GetGridBars();
   line["ordering_used"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetLastOrderingUsed());
   // Cells that could not change the image, from the last frame.
   line["cells_not_drawn"] = { { "transparent", mapper->GetNumberOfTransparentCells() },

@@ -210,6 +210,50 @@ Parser::Parser(Options& opt)
   interactive.Lack = [](const Values&) {}; // never: the value is optional
   this->Add(this->App.add_option("--interactive")->expected(0, 1), interactive);
   this->Flag("--background-grid", [&] { opt.BackgroundGrid = true; });
+  this->Value("--grid-bars", "a number of planes", [&](const std::string& v) {
+    if (!ParseInt(v, 0, 100, opt.GridBars))
+    {
+      ValueError("--grid-bars needs a number of planes per axis in [0, 100] (0: no bars), got '" +
+        v + "'");
+    }
+  });
+  this->Value("--grid-bars-width", "a fraction of the diagonal", [&](const std::string& v) {
+    char* end = nullptr;
+    errno = 0;
+    const double width = std::strtod(v.c_str(), &end);
+    if (v.empty() || errno != 0 || *end != '\0' || !(width > 0.0 && width <= 1.0))
+    {
+      ValueError("--grid-bars-width needs a fraction of the bounds' diagonal in (0, 1], got '" +
+        v + "'");
+    }
+    opt.GridBarsWidth = width;
+  });
+  // --grid-bars-color R G B: three values in [0, 1].
+  auto badColor = [](const Values& got) {
+    std::string text;
+    for (const std::string& v : got)
+    {
+      text += (text.empty() ? "" : " ") + v;
+    }
+    ValueError("--grid-bars-color needs three numbers R G B in [0, 1], got '" + text + "'");
+  };
+  Rule color;
+  color.Count = 3;
+  color.Use = [&opt, badColor](const Values& v) {
+    for (int k = 0; k < 3; ++k)
+    {
+      char* end = nullptr;
+      errno = 0;
+      const double c = std::strtod(v[k].c_str(), &end);
+      if (v[k].empty() || errno != 0 || *end != '\0' || !(c >= 0.0 && c <= 1.0))
+      {
+        badColor(v);
+      }
+      opt.GridBarsColor[k] = c;
+    }
+  };
+  color.Lack = badColor;
+  this->Add(this->App.add_option("--grid-bars-color")->type_size(3), color);
   this->Value("--save-tf", "a file name", [&](const std::string& v) { opt.SaveTF = v; });
   this->Value("--save-camera", "a file name", [&](const std::string& v) { opt.SaveCamera = v; });
 }
@@ -373,6 +417,11 @@ bool ParseOptions(int argc, char* argv[], Options& options)
   if (options.Interactive > 0.0 && options.Reference)
   {
     ValueError("--interactive applies to the mapper's methods, not to --method reference");
+  }
+  if (options.GridBars > 0 && options.Reference)
+  {
+    ValueError("--grid-bars applies to the mapper's methods, not to --method reference (the "
+               "reference draws no opaque geometry of its own)");
   }
   return true;
 }

@@ -43,6 +43,9 @@ struct Options
   /// --interactive: the frame rate the --frames orbit asks for (frames per second); 0: still frames only
   double Interactive = 0.0;
   bool BackgroundGrid = false;
+  int GridBars = 0;              ///< --grid-bars N: planes per axis (vtkPTVolumeMapper::SetGridBars)
+  double GridBarsWidth = 0.005;  ///< --grid-bars-width: a bar's side / the bounds' diagonal
+  double GridBarsColor[3] = { 1.0, 1.0, 1.0 }; ///< --grid-bars-color R G B
   std::string SaveTF;
   std::string SaveCamera;
 };

@@ -141,6 +141,9 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
   mapper->SetMethod(opt.Method);
   mapper->SetOrdering(opt.Ordering);
   mapper->SetBlendMode(opt.Blend);
+  mapper->SetGridBars(opt.GridBars);
+  mapper->SetGridBarsWidth(opt.GridBarsWidth);
+  mapper->SetGridBarsColor(opt.GridBarsColor[0], opt.GridBarsColor[1], opt.GridBarsColor[2]);
   mapper->SetIntegrationForm(opt.Integration);
   mapper->SetOpacityModel(this->TF.Function.GetOpacityModel() == pt::OpacityModel::LinearTau
       ? vtkPTVolumeMapper::OPACITY_MODEL_LINEAR_TAU

@@ -45,6 +45,7 @@ set(pt_cli_error_cases
   bad_opacity_model
   bad_frames
   bad_interactive
+  bad_grid_bars
   output_directory_missing)
 # Rendering: need the filters and the mapper.
 set(pt_cli_render_cases
@@ -57,6 +58,7 @@ set(pt_cli_render_cases
   opacity_model_option
   method_names
   background_grid
+  grid_bars
   cell_scalars
   tiny_mesh
   progress_bar)

@@ -156,7 +156,7 @@ def case_help(c):
     check(proc.stdout.startswith("usage: ptrender"), "--help must print the usage first")
     for option in ("--input", "--scalar", "--tf", "--camera", "--size", "--method", "--output",
                    "--raw", "--frames", "--interactive", "--background-grid", "--integration",
-                   "--opacity-model"):
+                   "--opacity-model", "--grid-bars", "--grid-bars-width", "--grid-bars-color"):
         check(option in proc.stdout, "--help does not mention " + option)
     check(proc.stderr == "", "--help wrote to stderr")
 
@@ -320,6 +320,17 @@ def case_bad_interactive(c):
     c.expect_error(["--interactive", 10], "--interactive needs --frames")
     c.expect_error(["--frames", 2, "--method", "reference", "--interactive"], "--interactive",
                    "reference")
+
+
+def case_bad_grid_bars(c):
+    c.expect_error(["--grid-bars", "-1"], "--grid-bars", "'-1'")
+    c.expect_error(["--grid-bars", "101"], "--grid-bars", "'101'")
+    c.expect_error(["--grid-bars", "two"], "--grid-bars", "'two'")
+    c.expect_error(["--grid-bars-width", "0"], "--grid-bars-width", "'0'")
+    c.expect_error(["--grid-bars-width", "1.5"], "--grid-bars-width", "'1.5'")
+    c.expect_error(["--grid-bars-color", 1, 0.5, 2], "--grid-bars-color", "'1 0.5 2'")
+    c.expect_error(["--grid-bars-color", 1, 0.5], "--grid-bars-color")
+    c.expect_error(["--grid-bars", 2, "--method", "reference"], "--grid-bars", "reference")
 
 
 def case_output_directory_missing(c):
@@ -489,6 +500,47 @@ def case_background_grid(c):
         check(bad == 0, "%d pixels of channel %d are not the grid" % (bad, k))
     # and with the volume in front of it
     c.render("--background-grid", size=(w, h), background=(0, 0, 0))
+
+
+def case_grid_bars(c):
+    """--grid-bars N draws the bars over the volume in the PNG, the volume ending at them in
+    --raw; --grid-bars 0 is the image without the option, bit for bit; --frames reports it."""
+    w, h = 160, 120
+    for method in ("classic", "exact"):
+        common = ["--method", method, "--size", w, h]
+        c.expect_success(common + ["--output", "plain-%s.png" % method,
+                                   "--raw", "plain-%s.npy" % method])
+        c.expect_success(common + ["--grid-bars", 0, "--output", "zero-%s.png" % method,
+                                   "--raw", "zero-%s.npy" % method])
+        proc = c.expect_success(common + ["--grid-bars", 2, "--grid-bars-width", 0.01,
+                                          "--grid-bars-color", 1, 0, 0,
+                                          "--output", "bars-%s.png" % method,
+                                          "--raw", "bars-%s.npy" % method])
+        check("grid bars: 2 planes per axis" in proc.stdout,
+              "%s: the first frame's report does not name the grid bars" % method)
+        plain, zero, bars = (load_png(c.path("%s-%s.png" % (k, method)))
+                             for k in ("plain", "zero", "bars"))
+        check(np.array_equal(plain, zero), "%s: --grid-bars 0 changed the PNG" % method)
+        check(np.array_equal(load_npy(c.path("plain-%s.npy" % method), (w, h)),
+                              load_npy(c.path("zero-%s.npy" % method), (w, h))),
+              "%s: --grid-bars 0 changed --raw" % method)
+        # Red bars, lit: red well above green and blue where they show.
+        red = (bars[..., 0].astype(int) > 60) & (bars[..., 1] < 10) & (bars[..., 2] < 10)
+        print("%s: %d red bar pixels" % (method, int(red.sum())))
+        check(red.sum() > 0.02 * w * h, "%s: the red bars do not show in the PNG" % method)
+        check(not np.any(red & (plain[..., 0].astype(int) > 60) & (plain[..., 1] < 10)),
+              "the plain image has no such pixels")
+        # --raw: the volume alone, ending at the bars: nowhere more opaque than without them.
+        raw_plain = load_npy(c.path("plain-%s.npy" % method), (w, h))
+        raw_bars = load_npy(c.path("bars-%s.npy" % method), (w, h))
+        check(np.all(raw_bars[..., 3] <= raw_plain[..., 3] + 1e-6),
+              "%s: --raw with bars is somewhere more opaque than without" % method)
+        check(np.count_nonzero(raw_bars[..., 3] < raw_plain[..., 3] - 1e-3) > 50,
+              "%s: the bars cut no volume in --raw" % method)
+    proc = c.expect_success(["--frames", 1, "--size", 64, 48, "--grid-bars", 3,
+                             "--output", "frames-bars.png"])
+    doc = json.loads([line for line in proc.stdout.splitlines() if line.strip()][0])
+    check(doc.get("grid_bars") == 3, "--frames reports grid_bars %r" % doc.get("grid_bars"))
 
 
 def case_cell_scalars(c):
