@@ -198,6 +198,63 @@
           (the VTK class's default).
         </Documentation>
       </IntVectorProperty>
+      <!-- Grid bars (the paper's section 4). No representation of 5.11
+           has properties of these names, so no override is needed. -->
+      <IntVectorProperty name="GridBars"
+                         label="Grid Bars"
+                         command="SetGridBars"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="10" />
+        <Documentation short_help="Opaque bars along the data's bounding box and N planes per axis.">
+          The paper's grid bars (section 4): thin opaque bars along the
+          bounding box of the data and along this many evenly spaced planes
+          per axis between its faces, on the grid lines of those planes
+          (0, the default: none; up to 100 from Python). They are drawn as
+          opaque geometry before the volume, so the volume ends at their
+          surfaces: a bar in front of a cloud hides it, a bar behind it is
+          seen through it, which shows where the volume is transparent.
+          In parallel each process draws the box of its own piece.
+          Python: display.GridBars = 2.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GridBarsColor"
+                            label="Grid Bars Color"
+                            command="SetGridBarsColor"
+                            number_of_elements="3"
+                            default_values="1 1 1"
+                            panel_widget="color_selector">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
+        <Documentation>
+          The colour of the grid bars, lit by the view's lights like any
+          surface.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="GridBars"
+                                   value="0"
+                                   inverse="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GridBarsWidth"
+                            label="Grid Bars Width"
+                            command="SetGridBarsWidth"
+                            number_of_elements="1"
+                            default_values="0.005">
+        <DoubleRangeDomain name="range" min="0" max="0.05" />
+        <Documentation>
+          The side of a grid bar as a fraction of the diagonal of the data's
+          bounding box (default 0.005).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="GridBars"
+                                   value="0"
+                                   inverse="1" />
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="AutoAdjustSampleDistances"
                          label="Auto Adjust Sample Distances"
                          command="SetAutoAdjustSampleDistances"
@@ -411,13 +468,28 @@
                             command="SetModeName"
                             number_of_elements="1"
                             default_values=""
-                            panel_visibility="never" />
+                            panel_visibility="never">
+        <Documentation>
+          The name Select Mapper lists for the mode (set by the plugin, not
+          shown in the panel).
+        </Documentation>
+      </StringVectorProperty>
       <ProxyProperty name="Mapper"
                      command="SetMapper"
-                     panel_visibility="never" />
+                     panel_visibility="never">
+        <Documentation>
+          The mode's vtkPTVolumeMapper (set by the plugin, not shown in the
+          panel).
+        </Documentation>
+      </ProxyProperty>
       <ProxyProperty name="Representation"
                      command="SetRepresentation"
-                     panel_visibility="never" />
+                     panel_visibility="never">
+        <Documentation>
+          The volume representation the mapper is added to (set by the
+          plugin, not shown in the panel).
+        </Documentation>
+      </ProxyProperty>
     </Proxy>
   </ProxyGroup>
 
@@ -438,7 +510,10 @@
                          number_of_elements="3"
                          default_values="33 33 15">
         <IntRangeDomain name="range" min="2 2 2" />
-        <Documentation>Number of grid nodes along x, y and z.</Documentation>
+        <Documentation>
+          Number of grid nodes along x, y and z (the paper's grid: 33 x 33 x
+          15 nodes, 71,680 tetrahedra once tetrahedralized).
+        </Documentation>
       </IntVectorProperty>
     </SourceProxy>
   </ProxyGroup>
@@ -455,6 +530,10 @@
         tetrahedra pass through; 0-, 1- and 2-D cells are dropped.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
+        <Documentation>
+          The data set whose 3-D cells are split into tetrahedra: any data
+          set (image, rectilinear, structured or unstructured grid).
+        </Documentation>
         <ProxyGroupDomain name="groups">
           <Group name="sources" />
           <Group name="filters" />
@@ -492,6 +571,9 @@
               <Property name="Ordering" />
               <Property name="ABufferMemoryBudget" />
               <Property name="CellScalarsToPoints" />
+              <Property name="GridBars" />
+              <Property name="GridBarsColor" />
+              <Property name="GridBarsWidth" />
               <Property name="AutoAdjustSampleDistances" />
               <Property name="ImageSampleDistance" />
               <Property name="MinimumImageSampleDistance" />
@@ -563,6 +645,9 @@
               <Property name="Ordering" />
               <Property name="ABufferMemoryBudget" />
               <Property name="CellScalarsToPoints" />
+              <Property name="GridBars" />
+              <Property name="GridBarsColor" />
+              <Property name="GridBarsWidth" />
               <Property name="AutoAdjustSampleDistances" />
               <Property name="ImageSampleDistance" />
               <Property name="MinimumImageSampleDistance" />

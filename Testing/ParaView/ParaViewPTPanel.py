@@ -12,8 +12,11 @@
   groups of one label under one header), each one's visibility hints
   (all: our mode selected; Integration Form: classic only; A-buffer budget:
   the orderings that may use the A-buffer; Image Sample Distance: with
-  auto-adjustment off, its minimum and maximum: on), the entry texts, numbers still
-  accepted for them, and the read-only properties after a render.
+  auto-adjustment off, its minimum and maximum: on; Grid Bars Color and
+  Width: Grid Bars above 0), every property's Documentation (tooltip and
+  help), the grid bars reaching the mapper and drawn, the entry texts,
+  numbers still accepted for them, and the read-only properties after a
+  render.
 The mapper's own getters need the build tree's Python package on PYTHONPATH
 (ctest sets it).
 Fails (a Python exception, exit status 1) when a check fails.
@@ -80,6 +83,28 @@ def decorators(prop):
     return found
 
 
+def red_pixels(path):
+    """The fraction of a PNG's pixels that are red (lit red bars: R > 60, G and B < 10)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+    return float(((rgb[:, 0] > 60) & (rgb[:, 1] < 10) & (rgb[:, 2] < 10)).mean())
+
+
+def inverse_decorator(prop):
+    """True when the property's visibility GenericDecorator is inverted (shown unless equal)."""
+    hints = prop.GetHints()
+    for i in range(hints.GetNumberOfNestedElements() if hints else 0):
+        e = hints.GetNestedElement(i)
+        if e.GetName() == "PropertyWidgetDecorator" and e.GetAttribute("inverse") == "1":
+            return True
+    return False
+
+
 def panel():
     view, display = volume("POINTS")
     proxy = display.SMProxy
@@ -91,7 +116,8 @@ def panel():
         for j in range(group.GetNumberOfProperties()):
             groups.setdefault(proxy.GetPropertyName(group.GetProperty(j)), []).append(group.GetXMLLabel())
     ours = ["Method", "BlendMode", "AverageIPScalarRange", "IntegrationForm", "OpacityModel",
-            "Ordering", "ABufferMemoryBudget", "CellScalarsToPoints", "AutoAdjustSampleDistances",
+            "Ordering", "ABufferMemoryBudget", "CellScalarsToPoints", "GridBars", "GridBarsColor",
+            "GridBarsWidth", "AutoAdjustSampleDistances",
             "ImageSampleDistance", "MinimumImageSampleDistance", "MaximumImageSampleDistance",
             "LastOrderingUsed", "LastFrameFellBack", "LastOrderVerified",
             "LastNumberOfOrderViolations", "NumberOfTetrahedra",
@@ -114,14 +140,54 @@ def panel():
     for name in ("MinimumImageSampleDistance", "MaximumImageSampleDistance"):
         check(decorators(proxy.GetProperty(name)) == [("AutoAdjustSampleDistances", "1")],
               "%s shown with auto-adjustment on only" % name)
+    for name in ("GridBarsColor", "GridBarsWidth"):
+        check(decorators(proxy.GetProperty(name)) == [("GridBars", "0")] and
+              inverse_decorator(proxy.GetProperty(name)),
+              "%s shown only with Grid Bars above 0 (GridBars 0, inverse)" % name)
+    check(proxy.GetProperty("GridBarsColor").GetPanelWidget() == "color_selector",
+          "Grid Bars Color has a colour chooser")
     for name in ("Method", "BlendMode", "OpacityModel", "Ordering", "CellScalarsToPoints",
-                 "AutoAdjustSampleDistances"):
+                 "GridBars", "AutoAdjustSampleDistances"):
         check(decorators(proxy.GetProperty(name)) == [], "%s shown for both methods" % name)
     for name in ours:
         p = proxy.GetProperty(name)
         check(p is not None and p.GetPanelVisibility() in ("default", "advanced"),
               "%s has a widget in the panel (panel_visibility %s)"
               % (name, p.GetPanelVisibility() if p else None))
+    # --- help: every property of the mapper's proxy has its Documentation
+    # (the panel's tooltip, Python's help()), a sentence or more.
+    mapper_proxy = proxy.GetProperty("Method").GetParent()
+    it = mapper_proxy.NewPropertyIterator()
+    it.Begin()
+    documented = 0
+    while not it.IsAtEnd():
+        doc = it.GetProperty().GetDocumentation()
+        text = " ".join((doc.GetDescription() or "").split()) if doc else ""
+        check(len(text) >= 40 and text.endswith("."),
+              "%s has a Documentation that reads as a sentence: %r" % (it.GetKey(), text[:60]))
+        documented += 1
+        it.Next()
+    check(documented >= len(ours), "%d documented properties" % documented)
+
+    # --- grid bars: off by default, reach the mapper, drawn -------------------
+    mapper = mapper_of(display)
+    check(display.GridBars == 0 and mapper.GetGridBars() == 0, "Grid Bars off by default")
+    Render(view)
+    screenshot(view, "ParaViewPTPanelNoBars")
+    display.GridBars = 2
+    display.GridBarsColor = [1.0, 0.0, 0.0]
+    display.GridBarsWidth = 0.01
+    Render(view)
+    check(mapper.GetGridBars() == 2 and tuple(mapper.GetGridBarsColor()) == (1.0, 0.0, 0.0) and
+          mapper.GetGridBarsWidth() == 0.01, "Grid Bars, their colour and width reach the mapper")
+    screenshot(view, "ParaViewPTPanelGridBars")
+    red_bars = red_pixels(os.path.join(args.tempdir, "ParaViewPTPanelGridBars.png"))
+    red_plain = red_pixels(os.path.join(args.tempdir, "ParaViewPTPanelNoBars.png"))
+    check(red_bars > 0.01 and red_plain == 0.0,
+          "the red bars are drawn (%.1f%% of the pixels red; %.1f%% without bars)"
+          % (100 * red_bars, 100 * red_plain))
+    display.GridBars = 0
+    Render(view)
 
     # --- entry texts, and numbers for them --------------------------------------
     for name, values in (("Method", ["Classic (1990)", "Exact"]),
