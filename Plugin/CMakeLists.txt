@@ -31,14 +31,52 @@ vtk_module_build(
 # well". pvpython's LoadPlugin checks nothing (README, "ParaView
 # client-server"; Testing/ParaView/ParaViewPTClientServer.py).
 #
-# XML_DOCUMENTATION stays OFF: it needs Qt's xmlpatterns, which Debian 12's
-# qtchooser names but no installed package provides (qtxmlpatterns5-dev-tools
-# is not in .ci/setup-debian); the XML's <Documentation> is what the panel's
-# tooltips and Python's help() show.
+# Help pages (XML_DOCUMENTATION, where the toolchain allows): ParaView turns
+# the XML's <Documentation> elements into HTML pages, one per proxy, with
+# Qt's xmlpatterns, adds the page of Documentation/ (DOCUMENTATION_DIR: an
+# overview, index.html), compiles them with qhelpgenerator
+# (Qt5::qhelpgenerator, from Qt5Help's CMake package) into a .qch, and embeds
+# that in the plugin; the GUI registers it on loading the plugin (Help >
+# ParaView Help, and the panel's "?" button on our source and filter). On
+# Debian 12 xmlpatterns is qtxmlpatterns5-dev-tools (/usr/bin/xmlpatterns is
+# only qtchooser's name for it) and Qt5Help's CMake package is qttools5-dev,
+# both in .ci/setup-debian. Without them the plugin is built without help
+# pages (said once at configure); the <Documentation> still gives the
+# panel's tooltips and Python's help().
+find_program(PT_XMLPATTERNS_EXECUTABLE NAMES xmlpatterns-qt5 xmlpatterns
+  HINTS /usr/lib/qt5/bin
+  DOC "Qt's xmlpatterns, for the plugin's help pages")
+set(pt_help_works OFF)
+if (PT_XMLPATTERNS_EXECUTABLE)
+  # qtchooser's /usr/bin/xmlpatterns exists without the tool behind it.
+  execute_process(COMMAND "${PT_XMLPATTERNS_EXECUTABLE}" -help
+    RESULT_VARIABLE pt_xmlpatterns_result OUTPUT_QUIET ERROR_QUIET)
+  find_package(Qt5 QUIET COMPONENTS Help)
+  if (pt_xmlpatterns_result EQUAL 0 AND TARGET Qt5::qhelpgenerator)
+    set(pt_help_works ON)
+  endif ()
+endif ()
+option(PT_PLUGIN_HELP "Build the ParaView plugin's help pages (needs xmlpatterns and Qt5Help)"
+  ${pt_help_works})
+if (PT_PLUGIN_HELP AND NOT pt_help_works)
+  message(FATAL_ERROR "PT_PLUGIN_HELP is ON but Qt's xmlpatterns (qtxmlpatterns5-dev-tools) or "
+    "Qt5Help's CMake package (qttools5-dev) is missing.")
+elseif (NOT PT_PLUGIN_HELP)
+  message(STATUS "ParaView plugin: no help pages (Qt's xmlpatterns or Qt5Help not found: "
+    "qtxmlpatterns5-dev-tools, qttools5-dev); tooltips and help() still have the documentation")
+endif ()
+set(pt_help_args XML_DOCUMENTATION OFF)
+if (PT_PLUGIN_HELP)
+  # The table of contents is ParaView's default: Documentation/index.html
+  # first, then every page by its title.
+  set(pt_help_args
+    XML_DOCUMENTATION ON
+    DOCUMENTATION_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Documentation")
+endif ()
 paraview_add_plugin(ProjectedTetrahedra
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION            "${PROJECT_VERSION}"
   MODULES            PT::Filters PT::Rendering PT::ServerManager
   SERVER_MANAGER_XML "${PROJECT_SOURCE_DIR}/XML/ProjectedTetrahedra.xml"
-  XML_DOCUMENTATION  OFF)
+  ${pt_help_args})

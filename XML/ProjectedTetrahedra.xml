@@ -464,6 +464,11 @@
     <Proxy name="PTVolumeModeRegistrar"
            class="vtkPTVolumeModeRegistrar"
            processes="renderserver|dataserver">
+      <Documentation short_help="Internal: adds the mode to the Volume representation.">
+        Internal to the plugin, never shown in the panel: on the servers it
+        adds the Projected Tetrahedra mapper to the Volume representation's
+        Select Mapper modes.
+      </Documentation>
       <StringVectorProperty name="ModeName"
                             command="SetModeName"
                             number_of_elements="1"

@@ -153,3 +153,15 @@ set_tests_properties(ParaViewPTInteractive PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
   FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
   TIMEOUT 300)
+
+# ParaViewPTHelp: the plugin's help pages (PT_PLUGIN_HELP, Plugin/CMakeLists.txt):
+# the overview and a page per proxy, every panel property with its
+# documentation, embedded in the plugin.
+if (PT_PLUGIN_HELP)
+  add_test(NAME ParaViewPTHelp
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginHelp.py"
+      --qch "${PROJECT_BINARY_DIR}/Plugin/paraview_help/ProjectedTetrahedra.qch"
+      --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+      --xml "${PROJECT_SOURCE_DIR}/XML/ProjectedTetrahedra.xml")
+  set_tests_properties(ParaViewPTHelp PROPERTIES LABELS "paraview" TIMEOUT 60)
+endif ()

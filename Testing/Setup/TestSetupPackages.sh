@@ -53,6 +53,12 @@ done
 while read -r f; do files+=("$f"); done < <(/usr/bin/python3 -c '
 import numpy, matplotlib, vtkmodules.vtkCommonCore as c
 print(numpy.__file__); print(matplotlib.__file__); print(c.__file__)' 2>/dev/null)
+# The ParaView plugin's help pages (Plugin/CMakeLists.txt): Qt's xmlpatterns,
+# Qt5Help's CMake package and the qhelpgenerator it names.
+for f in /usr/lib/qt5/bin/xmlpatterns /usr/lib/x86_64-linux-gnu/cmake/Qt5Help/Qt5HelpConfig.cmake \
+         /usr/lib/qt5/bin/qhelpgenerator; do
+  [ -e "$f" ] && files+=("$f") || { echo "FAIL: $f (the plugin's help pages) is absent"; status=1; }
+done
 
 checked=0
 for f in "${files[@]}"; do
