@@ -97,3 +97,12 @@ add_test(NAME PythonPTGridBars
     --output-dir "${PT_TEST_OUTPUT_DIR}/GridBars")
 set_tests_properties(PythonPTGridBars PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
+# The grid-bars example (Examples/Python/grid_bars.py) runs and writes its
+# PNG (the built-in scene, offscreen).
+add_test(NAME PythonPTGridBarsExample
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/grid_bars.py"
+    --size 160 120 --output "${PT_TEST_OUTPUT_DIR}/grid-bars-example.png")
+set_tests_properties(PythonPTGridBarsExample PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "wrote .*grid-bars-example.png: 71680 tetrahedra, 2 grid bar planes per axis")
