@@ -38,6 +38,7 @@ set(private_sources
   ptClassicPass.cxx
   ptExactPass.cxx
   ptFrameState.cxx
+  ptGLError.cxx
   ptIntensityPass.cxx
   ptIntensityResolve.cxx
   ptMeshCache.cxx
@@ -49,6 +50,7 @@ set(private_headers
   ptClassicPass.h
   ptExactPass.h
   ptFrameState.h
+  ptGLError.h
   ptIntensityPass.h
   ptIntensityResolve.h
   ptMeshCache.h

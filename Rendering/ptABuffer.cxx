@@ -1,5 +1,6 @@
 #include "ptABuffer.h"
 
+#include "ptGLError.h"
 #include "ptOrderCheck.h"
 
 #include "vtkObject.h"
@@ -88,8 +89,10 @@ std::size_t ABuffer::BudgetNodes(int budgetMiB)
 }
 
 //------------------------------------------------------------------------------
-// The order-independent mode, first pass: empty lists, zero counters.
-bool ABuffer::Begin(int width, int height, int budgetMiB, std::size_t lastFragments)
+// The order-independent mode, first pass: empty lists, zero counters. Each
+// allocation is checked as it is made (ptGLError.h): a failed one leaves the
+// buffer without storage, and the frame drawn into it would be wrong.
+bool ABuffer::Begin(int width, int height, int budgetMiB, std::size_t lastFragments, vtkObject* owner)
 {
   if (!this->Heads)
   {
@@ -102,11 +105,18 @@ bool ABuffer::Begin(int width, int height, int budgetMiB, std::size_t lastFragme
   const std::size_t budgetNodes = BudgetNodes(budgetMiB);
   if (this->Size[0] != width || this->Size[1] != height)
   {
+    const std::size_t headBytes = sizeof(GLuint) * static_cast<std::size_t>(width) * height;
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Heads);
-    glBufferData(GL_SHADER_STORAGE_BUFFER,
-      static_cast<GLsizeiptr>(sizeof(GLuint)) * width * height, nullptr, GL_DYNAMIC_DRAW);
+    glBufferData(
+      GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(headBytes), nullptr, GL_DYNAMIC_DRAW);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Counters);
     glBufferData(GL_SHADER_STORAGE_BUFFER, 3 * sizeof(GLuint), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    if (!CheckGLErrors(owner, "allocating the A-buffer's list heads", headBytes))
+    {
+      this->ForgetStorage();
+      return false;
+    }
     this->Size[0] = width;
     this->Size[1] = height;
   }
@@ -122,6 +132,12 @@ bool ABuffer::Begin(int width, int height, int budgetMiB, std::size_t lastFragme
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Nodes);
     glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(wanted * NodeBytes), nullptr,
       GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    if (!CheckGLErrors(owner, "allocating the A-buffer's fragment storage", wanted * NodeBytes))
+    {
+      this->ForgetStorage();
+      return false;
+    }
     this->Capacity = wanted;
   }
   const GLuint empty = 0xFFFFFFFFu;
@@ -186,6 +202,10 @@ ABuffer::Outcome ABuffer::Resolve(
     GL_FRAMEBUFFER_BARRIER_BIT);
   glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glUseProgram(0);
+  if (!CheckGLErrors(owner, "resolving the A-buffer"))
+  {
+    return Outcome::Failed;
+  }
   // A pixel with more fragments than the resolve can sort would lose its
   // farthest ones: draw the frame in cell order instead.
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -233,6 +253,14 @@ bool ABuffer::BuildResolveProgram(vtkObject* owner)
   }
   this->ResolveProgram = program;
   return true;
+}
+
+// After a failed allocation: no storage is assumed, so the next Begin
+// allocates again (the buffer names stay).
+void ABuffer::ForgetStorage()
+{
+  this->Capacity = 0;
+  this->Size[0] = this->Size[1] = 0;
 }
 
 void ABuffer::ReleaseGraphicsResources()

@@ -47,9 +47,12 @@ public:
   /**
    * Before a drawing into the lists: storage for a width x height target,
    * at least the last frame's fragments (lastFragments) within budgetMiB,
-   * empty lists, zero counters, bound to their binding points.
+   * empty lists, zero counters, bound to their binding points. False, with
+   * an error on owner, when OpenGL cannot allocate the storage
+   * (GL_OUT_OF_MEMORY, ptGLError.h): the frame cannot be drawn through the
+   * lists, and the next Begin tries the allocation again.
    */
-  bool Begin(int width, int height, int budgetMiB, std::size_t lastFragments);
+  bool Begin(int width, int height, int budgetMiB, std::size_t lastFragments, vtkObject* owner);
   /// The uniforms a drawing into the lists needs (its program bound).
   void SetUniforms(vtkShaderProgram* program) const;
 
@@ -58,7 +61,7 @@ public:
     Resolved, // the lists are composited into the target
     Grow,     // they outgrew the storage: Begin again grows it (from GetFragments)
     FallBack, // they cannot be resolved within the budget: draw in cell order (warned)
-    Failed    // the resolve shader could not be built (error reported)
+    Failed    // the resolve shader could not be built, or an OpenGL error (error reported)
   };
   /**
    * After the drawing: sort and composite every pixel's list into color
@@ -103,6 +106,7 @@ private:
   Overflow LastOverflow;
 
   static std::size_t BudgetNodes(int budgetMiB);
+  void ForgetStorage();
   bool BuildResolveProgram(vtkObject* owner);
 
   // Per-pixel list heads, three counters, fragment nodes.

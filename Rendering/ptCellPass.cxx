@@ -1,6 +1,7 @@
 #include "ptCellPass.h"
 
 #include "ptFrameState.h"
+#include "ptGLError.h"
 
 #include "vtkNew.h"
 #include "vtkTimerLog.h"
@@ -35,9 +36,13 @@ bool CellPass::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, FrameS
     const bool any = this->MakeBatch(mesh, frame, first, last);
     timer->StopTimer();
     frame.BatchTime += timer->GetElapsedTime();
+    if (any && !this->DrawBatch(program, abuffer, owner))
+    {
+      this->End();
+      return false;
+    }
     if (any)
     {
-      this->DrawBatch(program, abuffer);
       glFlush();
     }
     if (!goOn(program, static_cast<double>(last) / static_cast<double>(numCells)) &&
@@ -47,7 +52,8 @@ bool CellPass::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, FrameS
     }
   }
   this->End();
-  return true;
+  // What the drawing's own calls set, if VTK's did not read it first.
+  return CheckGLErrors(owner, "drawing the cells");
 }
 
 } // namespace pt

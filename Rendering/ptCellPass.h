@@ -51,8 +51,9 @@ public:
   /// frame.Counts; false when there is nothing to draw.
   virtual bool MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first,
     vtkIdType last) = 0;
-  /// Draws what MakeBatch made.
-  virtual void DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer) = 0;
+  /// Draws what MakeBatch made; false, with an error on owner, when OpenGL
+  /// could not take its buffers (ptGLError.h).
+  virtual bool DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, vtkObject* owner) = 0;
   /// After the batches, stopped or not.
   virtual void End() {}
 
@@ -62,7 +63,9 @@ public:
    * One drawing of the frame's cells: Begin, the batches with frame.Counts
    * started again, End. After each batch goOn(program, fraction of the
    * cells done) reports progress and, between two batches, says whether to
-   * go on (abort). False only when Begin failed.
+   * go on (abort). False when Begin failed or an OpenGL error was
+   * reported (ptGLError.h: after each batch's upload, and after the
+   * drawing): the frame's image is then not to be shown.
    */
   bool Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, FrameState& frame,
     vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner,

@@ -2,6 +2,7 @@
 
 #include "ptABuffer.h"
 #include "ptFrameState.h"
+#include "ptGLError.h"
 #include "ptMeshCache.h"
 #include "ptOrderCheck.h"
 #include "ptPixelCentres.h"
@@ -327,11 +328,26 @@ float ClassicPass::ScreenLinear(double depth) const
 
 // One batch of triangles, uploaded to VBO and IBO (and DepthVBO when
 // checking) and drawn.
-void ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer)
+bool ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, vtkObject* owner)
 {
   this->VAO->Bind();
-  this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
-  this->IBO->Upload(this->Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+  const bool uploaded = this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer) &&
+    this->IBO->Upload(this->Indices, vtkOpenGLBufferObject::ElementArrayBuffer) &&
+    (!this->Checking || this->DepthVBO->Upload(this->FrontBack, vtkOpenGLBufferObject::ArrayBuffer));
+  // Upload is false only for a buffer of another type; a failed allocation
+  // shows in OpenGL's error flags (ptGLError.h).
+  if (!uploaded)
+  {
+    vtkErrorWithObjectMacro(owner, "Could not upload the classic method's triangles.");
+  }
+  if (!uploaded ||
+    !CheckGLErrors(owner, "uploading the classic method's triangles",
+      this->Vertices.size() * sizeof(float) + this->Indices.size() * sizeof(std::uint32_t) +
+        (this->Checking ? this->FrontBack.size() * sizeof(float) : 0)))
+  {
+    this->VAO->Release();
+    return false;
+  }
   if (this->AttributesBoundFor != program)
   {
     this->VAO->ReleaseGraphicsResources();
@@ -342,15 +358,10 @@ void ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer)
       program, this->VBO, "colorAlpha", 3 * sizeof(float), stride, VTK_FLOAT, 4, false);
     if (this->Checking)
     {
-      this->DepthVBO->Upload(this->FrontBack, vtkOpenGLBufferObject::ArrayBuffer);
       this->VAO->AddAttributeArray(program, this->DepthVBO, "frontBack", 0,
         DepthFloatsPerVertex * sizeof(float), VTK_FLOAT, DepthFloatsPerVertex, false);
     }
     this->AttributesBoundFor = program;
-  }
-  else if (this->Checking)
-  {
-    this->DepthVBO->Upload(this->FrontBack, vtkOpenGLBufferObject::ArrayBuffer);
   }
   if (abuffer)
   {
@@ -360,6 +371,7 @@ void ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer)
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(this->Indices.size()), GL_UNSIGNED_INT, nullptr);
   this->IBO->Release();
   this->VAO->Release();
+  return true;
 }
 
 void ClassicPass::ReleaseGraphicsResources(vtkWindow*)

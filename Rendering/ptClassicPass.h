@@ -44,7 +44,7 @@ public:
     const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer,
     vtkObject* owner) override;
   bool MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last) override;
-  void DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer) override;
+  bool DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, vtkObject* owner) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 private:

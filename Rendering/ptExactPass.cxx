@@ -3,6 +3,7 @@
 #include "ptABuffer.h"
 #include "ptCoveringPolygon.h"
 #include "ptFrameState.h"
+#include "ptGLError.h"
 #include "ptMeshCache.h"
 #include "ptPixelCentres.h"
 #include "ptTetraClassification.h"
@@ -300,13 +301,15 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
     this->CellsPerChunk = cellsPerChunk;
     this->Uploaded = false;
   }
-  if (this->GeometryBuiltFrom != mesh.WorldBuiltFrom || !this->Uploaded)
+  if ((this->GeometryBuiltFrom != mesh.WorldBuiltFrom || !this->Uploaded) &&
+    !this->UploadCells(renWin, mesh, owner))
   {
-    this->UploadCells(renWin, mesh);
+    return nullptr;
   }
-  if (this->TransferBuiltFrom != mesh.ColorsBuiltFrom)
+  if (this->TransferBuiltFrom != mesh.ColorsBuiltFrom &&
+    !this->UploadTransferFunction(renWin, mesh, owner))
   {
-    this->UploadTransferFunction(renWin, mesh);
+    return nullptr;
   }
   std::string fragment = this->FragmentShader ? this->FragmentShader : ptExactFS;
   vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec",
@@ -371,7 +374,7 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
 // Mesh data, once per mesh and model matrix: per cell its centroid
 // relative to the mesh centre, and its planes and scalar gradient relative
 // to the centroid (single precision stays accurate for thin cells).
-void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh)
+bool ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner)
 {
   const vtkIdType numPoints = mesh.GetNumberOfPoints();
   const vtkIdType numTets = mesh.GetNumberOfCells();
@@ -466,14 +469,29 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
       }
     });
     const int chunk = this->NumberOfChunks++;
-    this->CellDataBuffer[chunk]->Upload(cellData, vtkOpenGLBufferObject::TextureBuffer);
+    const bool uploaded =
+      this->CellDataBuffer[chunk]->Upload(cellData, vtkOpenGLBufferObject::TextureBuffer);
     this->CellDataTexture[chunk]->SetContext(renWin);
-    this->CellDataTexture[chunk]->CreateTextureBuffer(
-      static_cast<unsigned int>(6 * (chunkEnd - chunkStart)), 4, VTK_FLOAT,
-      this->CellDataBuffer[chunk]);
+    // A failed upload leaves the buffer without storage: every cell of the
+    // chunk would read zeros (ptGLError.h).
+    if (!uploaded ||
+      !this->CellDataTexture[chunk]->CreateTextureBuffer(
+        static_cast<unsigned int>(6 * (chunkEnd - chunkStart)), 4, VTK_FLOAT,
+        this->CellDataBuffer[chunk]) ||
+      !CheckGLErrors(owner, "uploading the exact method's cell data",
+        cellData.size() * sizeof(float)))
+    {
+      if (!uploaded)
+      {
+        vtkErrorWithObjectMacro(owner, "Could not upload the exact method's cell data.");
+      }
+      this->Uploaded = false;
+      return false;
+    }
   }
   this->GeometryBuiltFrom = mesh.WorldBuiltFrom;
   this->Uploaded = true;
+  return true;
 }
 
 // The transfer function's control points, where the reference splits its
@@ -487,7 +505,8 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
 // per channel (TransferFunction::WithColorWithin), so the cost of a frame
 // does not depend on the colour space. The pixel moves by at most that much:
 // it is the colour weighted by opacities that sum to at most 1.
-void ExactPass::UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh)
+bool ExactPass::UploadTransferFunction(
+  vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner)
 {
   constexpr double ColorFitTolerance = 1.0 / 1024.0; // a quarter of an 8-bit step
   const TransferFunction tf = mesh.Transfer.IsColorSampled()
@@ -522,15 +541,28 @@ void ExactPass::UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const Mesh
     this->TransferValues.push_back(static_cast<float>(rgb[2]));
     this->TransferValues.push_back(static_cast<float>(tf.ClampedOpacity(x)));
   }
-  this->TransferScalarBuffer->Upload(this->TransferScalars, vtkOpenGLBufferObject::TextureBuffer);
   this->TransferScalarTexture->SetContext(renWin);
-  this->TransferScalarTexture->CreateTextureBuffer(static_cast<unsigned int>(nodes.size()), 1,
-    VTK_FLOAT, this->TransferScalarBuffer);
-  this->TransferValueBuffer->Upload(this->TransferValues, vtkOpenGLBufferObject::TextureBuffer);
   this->TransferValueTexture->SetContext(renWin);
-  this->TransferValueTexture->CreateTextureBuffer(static_cast<unsigned int>(nodes.size()), 4,
-    VTK_FLOAT, this->TransferValueBuffer);
+  if (!this->TransferScalarBuffer->Upload(
+        this->TransferScalars, vtkOpenGLBufferObject::TextureBuffer) ||
+    !this->TransferScalarTexture->CreateTextureBuffer(static_cast<unsigned int>(nodes.size()), 1,
+      VTK_FLOAT, this->TransferScalarBuffer) ||
+    !this->TransferValueBuffer->Upload(this->TransferValues, vtkOpenGLBufferObject::TextureBuffer) ||
+    !this->TransferValueTexture->CreateTextureBuffer(static_cast<unsigned int>(nodes.size()), 4,
+      VTK_FLOAT, this->TransferValueBuffer))
+  {
+    vtkErrorWithObjectMacro(owner, "Could not upload the exact method's transfer function.");
+    this->TransferBuiltFrom = 0;
+    return false;
+  }
+  if (!CheckGLErrors(owner, "uploading the exact method's transfer function",
+        (this->TransferScalars.size() + this->TransferValues.size()) * sizeof(float)))
+  {
+    this->TransferBuiltFrom = 0;
+    return false;
+  }
   this->TransferBuiltFrom = mesh.ColorsBuiltFrom;
+  return true;
 }
 
 // The camera, relative to the mesh centre.
@@ -681,16 +713,19 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
   program->SetUniform4f("viewport", viewport);
 }
 
-void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
+bool ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*, vtkObject* owner)
 {
   // The chunks' vertices, concatenated in order by the upload itself: the
   // buffer is allocated, then filled a chunk at a time.
   const std::size_t floatBytes = sizeof(float);
   this->VertexBuffer->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
   this->VertexBuffer->Bind();
-  glBufferData(GL_ARRAY_BUFFER,
-    static_cast<GLsizeiptr>(ExactVertexFloats * this->BatchVertices * floatBytes), nullptr,
-    GL_STREAM_DRAW);
+  const std::size_t vertexBytes = ExactVertexFloats * this->BatchVertices * floatBytes;
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertexBytes), nullptr, GL_STREAM_DRAW);
+  if (!CheckGLErrors(owner, "allocating the exact method's vertex buffer", vertexBytes))
+  {
+    return false;
+  }
   std::size_t offset = 0;
   for (std::size_t c = 0; c < this->BatchChunks; ++c)
   {
@@ -725,6 +760,7 @@ void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)
   }
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->BatchVertices));
   this->VAO->Release();
+  return true;
 }
 
 void ExactPass::End()

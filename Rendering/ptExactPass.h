@@ -54,13 +54,15 @@ public:
     const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer,
     vtkObject* owner) override;
   bool MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last) override;
-  void DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer) override;
+  bool DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, vtkObject* owner) override;
   void End() override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 private:
-  void UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh);
-  void UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh);
+  // False, with an error on owner, when OpenGL could not take the buffers (ptGLError.h).
+  bool UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner);
+  bool UploadTransferFunction(
+    vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner);
   void SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame);
 
   bool LinearTau = false;

@@ -2,6 +2,7 @@
 
 #include "ptExactPass.h"
 #include "ptFrameState.h"
+#include "ptGLError.h"
 #include "ptMeshCache.h"
 
 #include "vtkOpenGLBufferObject.h"
@@ -62,15 +63,16 @@ bool IntensityPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdTyp
   return this->Exact.MakeBatch(mesh, frame, first, last);
 }
 
-void IntensityPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer)
+bool IntensityPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, vtkObject* owner)
 {
-  this->Exact.DrawBatch(program, abuffer);
+  return this->Exact.DrawBatch(program, abuffer, owner);
 }
 
 //------------------------------------------------------------------------------
 // The opacity's control points and the scalars where it crosses 0 and 1 (its
 // clamp's kinks): between consecutive ones the clamped opacity is linear.
-void IntensityPass::UploadOpacity(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh)
+bool IntensityPass::UploadOpacity(
+  vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner)
 {
   const TransferFunction& tf = mesh.Transfer;
   const std::vector<double>& s = tf.GetOpacityScalars();
@@ -101,18 +103,30 @@ void IntensityPass::UploadOpacity(vtkOpenGLRenderWindow* renWin, const MeshCache
     scalars.push_back(ToGPU((x - origin) * scale));
     values.push_back(static_cast<float>(std::min(std::max(tf.Opacity(x), 0.0), 1.0)));
   }
-  this->OpacityScalarBuffer->Upload(scalars, vtkOpenGLBufferObject::TextureBuffer);
   this->OpacityScalarTexture->SetContext(renWin);
-  this->OpacityScalarTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(scalars.size()), 1, VTK_FLOAT, this->OpacityScalarBuffer);
-  this->OpacityValueBuffer->Upload(values, vtkOpenGLBufferObject::TextureBuffer);
   this->OpacityValueTexture->SetContext(renWin);
-  this->OpacityValueTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(values.size()), 1, VTK_FLOAT, this->OpacityValueBuffer);
+  if (!this->OpacityScalarBuffer->Upload(scalars, vtkOpenGLBufferObject::TextureBuffer) ||
+    !this->OpacityScalarTexture->CreateTextureBuffer(
+      static_cast<unsigned int>(scalars.size()), 1, VTK_FLOAT, this->OpacityScalarBuffer) ||
+    !this->OpacityValueBuffer->Upload(values, vtkOpenGLBufferObject::TextureBuffer) ||
+    !this->OpacityValueTexture->CreateTextureBuffer(
+      static_cast<unsigned int>(values.size()), 1, VTK_FLOAT, this->OpacityValueBuffer))
+  {
+    vtkErrorWithObjectMacro(owner, "Could not upload the intensity modes' opacity.");
+    this->OpacityBuiltFrom = 0;
+    return false;
+  }
+  if (!CheckGLErrors(owner, "uploading the intensity modes' opacity",
+        (scalars.size() + values.size()) * sizeof(float)))
+  {
+    this->OpacityBuiltFrom = 0;
+    return false;
+  }
   this->OpacityCount = static_cast<int>(scalars.size());
   this->OpacityBuiltFrom = mesh.ColorsBuiltFrom;
   this->OpacityMapping[0] = origin;
   this->OpacityMapping[1] = scale;
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -164,7 +178,12 @@ vtkShaderProgram* IntensityPass::Begin(vtkOpenGLRenderWindow* renWin, const Mesh
   if (this->OpacityBuiltFrom != mesh.ColorsBuiltFrom || this->OpacityMapping[0] != origin ||
     this->OpacityMapping[1] != scale)
   {
-    this->UploadOpacity(renWin, mesh);
+    if (!this->UploadOpacity(renWin, mesh, owner))
+    {
+      this->Exact.End();
+      this->RestoreState();
+      return nullptr;
+    }
   }
   if (this->RangeBuiltFrom != mesh.MeshBuiltFrom)
   {

@@ -63,7 +63,7 @@ public:
     const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer,
     vtkObject* owner) override;
   bool MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last) override;
-  void DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer) override;
+  bool DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, vtkObject* owner) override;
   void End() override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -79,7 +79,8 @@ public:
 
 private:
   void RestoreState();
-  void UploadOpacity(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh);
+  // False, with an error on owner, when OpenGL could not take the buffers (ptGLError.h).
+  bool UploadOpacity(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner);
 
   ExactPass& Exact;
   int Blend = MaximumIntensity;

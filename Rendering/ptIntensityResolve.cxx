@@ -1,5 +1,6 @@
 #include "ptIntensityResolve.h"
 
+#include "ptGLError.h"
 #include "ptMeshCache.h"
 
 #include "vtkObject.h"
@@ -30,8 +31,8 @@ IntensityResolve::~IntensityResolve() = default;
 // TransferFunction::LinearPieceBreaks), colour and opacity clamped to [0, 1]
 // there: between consecutive nodes both are linear. A sampled colour's 4096
 // nodes cost a binary search of 12 steps a pixel, once.
-void IntensityResolve::Upload(
-  vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, double origin, double scale)
+bool IntensityResolve::Upload(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh,
+  double origin, double scale, vtkObject* owner)
 {
   const TransferFunction& tf = mesh.Transfer;
   std::vector<double> nodes = tf.LinearPieceBreaks();
@@ -51,18 +52,30 @@ void IntensityResolve::Upload(
     values.push_back(static_cast<float>(rgb[2]));
     values.push_back(static_cast<float>(std::min(std::max(tf.Opacity(x), 0.0), 1.0)));
   }
-  this->ScalarBuffer->Upload(scalars, vtkOpenGLBufferObject::TextureBuffer);
   this->ScalarTexture->SetContext(renWin);
-  this->ScalarTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(scalars.size()), 1, VTK_FLOAT, this->ScalarBuffer);
-  this->ValueBuffer->Upload(values, vtkOpenGLBufferObject::TextureBuffer);
   this->ValueTexture->SetContext(renWin);
-  this->ValueTexture->CreateTextureBuffer(
-    static_cast<unsigned int>(scalars.size()), 4, VTK_FLOAT, this->ValueBuffer);
+  if (!this->ScalarBuffer->Upload(scalars, vtkOpenGLBufferObject::TextureBuffer) ||
+    !this->ScalarTexture->CreateTextureBuffer(
+      static_cast<unsigned int>(scalars.size()), 1, VTK_FLOAT, this->ScalarBuffer) ||
+    !this->ValueBuffer->Upload(values, vtkOpenGLBufferObject::TextureBuffer) ||
+    !this->ValueTexture->CreateTextureBuffer(
+      static_cast<unsigned int>(scalars.size()), 4, VTK_FLOAT, this->ValueBuffer))
+  {
+    vtkErrorWithObjectMacro(owner, "Could not upload the intensity modes' transfer function.");
+    this->BuiltFrom = 0;
+    return false;
+  }
+  if (!CheckGLErrors(owner, "uploading the intensity modes' transfer function",
+        (scalars.size() + values.size()) * sizeof(float)))
+  {
+    this->BuiltFrom = 0;
+    return false;
+  }
   this->Count = static_cast<int>(scalars.size());
   this->BuiltFrom = mesh.ColorsBuiltFrom;
   this->Mapping[0] = origin;
   this->Mapping[1] = scale;
+  return true;
 }
 
 bool IntensityResolve::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh,
@@ -71,7 +84,10 @@ bool IntensityResolve::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
   if (this->BuiltFrom != mesh.ColorsBuiltFrom || this->Mapping[0] != origin ||
     this->Mapping[1] != scale)
   {
-    this->Upload(renWin, mesh, origin, scale);
+    if (!this->Upload(renWin, mesh, origin, scale, owner))
+    {
+      return false;
+    }
   }
   vtkOpenGLState* ostate = renWin->GetState();
   vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);

@@ -48,7 +48,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
-  void Upload(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, double origin, double scale);
+  // False, with an error on owner, when OpenGL could not take the buffers (ptGLError.h).
+  bool Upload(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, double origin, double scale,
+    vtkObject* owner);
 
   vtkMTimeType BuiltFrom = 0;
   double Mapping[2] = { 0.0, 0.0 };

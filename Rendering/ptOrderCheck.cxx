@@ -1,5 +1,7 @@
 #include "ptOrderCheck.h"
 
+#include "ptGLError.h"
+
 #include "vtkShaderProgram.h"
 
 // Shaders, embedded at build time from glsl/.
@@ -64,8 +66,9 @@ const char* OrderCheck::GetGuaranteeName(Guarantee guarantee)
 }
 
 //------------------------------------------------------------------------------
-bool OrderCheck::Begin(int width, int height, Guarantee guarantee)
+bool OrderCheck::Begin(int width, int height, Guarantee guarantee, vtkObject* owner)
 {
+  this->Failed = false;
   if (guarantee == Guarantee::None || width <= 0 || height <= 0)
   {
     return false;
@@ -75,6 +78,7 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee)
     glGenBuffers(1, &this->Counter);
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
     glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_READ);
+    glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
   }
   if (this->Size[0] != width || this->Size[1] != height)
   {
@@ -91,6 +95,15 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee)
     glBindTexture(GL_TEXTURE_2D, 0);
     this->Size[0] = width;
     this->Size[1] = height;
+  }
+  // A failed allocation (ptGLError.h): no check this frame, and the frame
+  // fails (GetFailed); the next Begin allocates again.
+  if (!CheckGLErrors(owner, "allocating the order check's counter and images",
+        2 * sizeof(GLuint) * static_cast<std::size_t>(width) * height))
+  {
+    this->ReleaseGraphicsResources();
+    this->Failed = true;
+    return false;
   }
   // No fragment yet: above every depth's bits; no opacity out of order.
   const GLuint empty = 0xFFFFFFFFu;

@@ -41,6 +41,8 @@
 #include <cstdint>
 #include <string>
 
+class vtkObject;
+
 namespace pt
 {
 
@@ -62,9 +64,13 @@ public:
    * Before a drawing: the nearest-entry image for a width x height target
    * cleared, the counter zeroed, both bound, and this check active, so that
    * the blending programs made until Finish check (GetActive). False when
-   * guarantee is None.
+   * guarantee is None, and when OpenGL cannot allocate the images: then
+   * with an error on owner (ptGLError.h) and GetFailed() true, and the
+   * frame must not be drawn.
    */
-  bool Begin(int width, int height, Guarantee guarantee);
+  bool Begin(int width, int height, Guarantee guarantee, vtkObject* owner);
+  /// True when the last Begin failed on an OpenGL error (reported).
+  bool GetFailed() const { return this->Failed; }
   /// After the drawing: the number of order violations counted; inactive again.
   std::uint32_t Finish();
 
@@ -82,6 +88,7 @@ private:
   GLuint Counter = 0; // atomic counter buffer: the violations
   int Size[2] = { 0, 0 };
   Guarantee Kind = Guarantee::None;
+  bool Failed = false;
 };
 
 } // namespace pt

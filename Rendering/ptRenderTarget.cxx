@@ -1,5 +1,7 @@
 #include "ptRenderTarget.h"
 
+#include "ptGLError.h"
+
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkObject.h"
@@ -29,6 +31,9 @@ bool RenderTarget::Begin(vtkOpenGLRenderWindow* renWin, const int size[2],
 {
   vtkOpenGLState* ostate = renWin->GetState();
   const int width = size[0], height = size[1];
+  // The frame's OpenGL errors are checked where they can arise (ptGLError.h);
+  // what the scene's other renderers left is not the volume's.
+  ClearGLErrors();
 
   // The opaque scene's depth: blitted from the framebuffer the renderer
   // draws into (it may be multisampled, so no texture copy) into a depth
@@ -82,8 +87,20 @@ bool RenderTarget::Begin(vtkOpenGLRenderWindow* renWin, const int size[2],
     this->Framebuffer->RemoveDepthAttachment();
     this->SceneDepth->ReleaseGraphicsResources(renWin);
     this->SceneDepth->SetContext(renWin);
-    this->SceneDepth->AllocateDepth(width, height, depthFormat);
+    // (VTK reads and reports a failed allocation's OpenGL error itself, so
+    // the framebuffer's completeness says whether the depth got its storage.)
+    const bool allocated = this->SceneDepth->AllocateDepth(width, height, depthFormat);
     this->Framebuffer->AddDepthAttachment(this->SceneDepth);
+    this->Framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+    const char* status = "";
+    if (!allocated || !vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, status))
+    {
+      ostate->PopFramebufferBindings();
+      this->ReleaseGraphicsResources(renWin);
+      vtkErrorWithObjectMacro(owner, "Could not create the volume's depth buffer of "
+          << width << " x " << height << " (" << status << "): the frame is not drawn.");
+      return false;
+    }
     this->DepthAttached = true;
     this->Size[0] = width;
     this->Size[1] = height;

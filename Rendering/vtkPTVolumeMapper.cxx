@@ -241,6 +241,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // As vtkAlgorithm's executive does before each execution.
   this->AbortExecute = 0;
   this->LastRenderAborted = false;
+  this->LastRenderFailed = true; // until the frame is drawn (or has nothing to draw)
   if (!GetBlendModeName(this->BlendMode))
   {
     this->InputError(Message() << "Blend mode " << this->BlendMode
@@ -260,6 +261,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->NumberOfTetrahedra = impl.Mesh.GetNumberOfCells();
   if (this->NumberOfTetrahedra == 0)
   {
+    this->LastRenderFailed = false;
     return;
   }
   // The frame's time, against the time allocated to it, picks the next
@@ -287,6 +289,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     // Maximum, minimum, average: no visibility order (RenderIntensity).
     const bool drawn = this->RenderIntensity(ren, vol, frame);
+    this->LastRenderFailed = !drawn;
     total->StopTimer();
     frameTimer->StopTimer();
     this->LastRenderTime = total->GetElapsedTime();
@@ -324,6 +327,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // float buffer, then composited over the window (section 2.6) [draw].
   stage->StartTimer();
   const bool drawn = this->DrawVolume(ren, pass, frame);
+  this->LastRenderFailed = !drawn;
   stage->StopTimer();
   this->LastDecomposeTime += frame.BatchTime;
   this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime;
@@ -829,7 +833,7 @@ bool vtkPTVolumeMapper::DrawCells(
     ++impl.FramesSinceFailedCheck < Internals::CheckRetryInterval;
   bool checkedImage = false;
   if (this->Ordering == ORDERING_AUTOMATIC && !checkFailedLately &&
-    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee()))
+    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee(), this))
   {
     ok = draw(nullptr);
     this->LastNumberOfOrderViolations = static_cast<vtkIdType>(impl.OrderCheck.Finish());
@@ -846,6 +850,10 @@ bool vtkPTVolumeMapper::DrawCells(
     std::copy(checkKey, checkKey + 3, impl.FailedCheck);
     impl.FramesSinceFailedCheck = 0;
     checkedImage = true;
+  }
+  else if (impl.OrderCheck.GetFailed())
+  {
+    return false; // OpenGL could not allocate the check's images (reported)
   }
 
   // 2. The A-buffer; a second try when the lists outgrew their storage but
@@ -864,9 +872,9 @@ bool vtkPTVolumeMapper::DrawCells(
        tryLists && !resolved && !overflowed && !this->LastRenderAborted && attempt < 2; ++attempt)
   {
     if (!impl.ABuffer.Begin(frame.Size[0], frame.Size[1], this->ABufferMemoryBudget,
-          static_cast<std::size_t>(this->LastABufferFragments)))
+          static_cast<std::size_t>(this->LastABufferFragments), this))
     {
-      break;
+      return false; // OpenGL could not allocate the lists (reported)
     }
     ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     ok = draw(&impl.ABuffer);
@@ -876,6 +884,10 @@ bool vtkPTVolumeMapper::DrawCells(
       const pt::ABuffer::Outcome outcome =
         impl.ABuffer.Resolve(renWin, impl.Target.GetColor(), this->ABufferMemoryBudget, this);
       this->LastABufferFragments = static_cast<vtkIdType>(impl.ABuffer.GetFragments());
+      if (outcome == pt::ABuffer::Outcome::Failed)
+      {
+        return false; // reported
+      }
       resolved = outcome == pt::ABuffer::Outcome::Resolved;
       overflowed = outcome == pt::ABuffer::Outcome::FallBack;
     }
@@ -1090,6 +1102,8 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Last frame: " << (this->LastRenderInteractive ? "interactive" : "still")
      << ", image sample distance " << this->LastImageSampleDistance << ", image "
      << this->LastImageSize[0] << " x " << this->LastImageSize[1] << "\n";
+  os << indent << "Last frame failed: " << (this->LastRenderFailed ? "yes" : "no")
+     << ", aborted: " << (this->LastRenderAborted ? "yes" : "no") << "\n";
   os << indent << "Last stage times (s): sort " << this->LastSortTime << ", decompose "
      << this->LastDecomposeTime << ", draw " << this->LastDrawTime << ", total "
      << this->LastRenderTime << "\n";

@@ -437,6 +437,21 @@ public:
    */
   bool GetLastRenderAborted() const { return this->LastRenderAborted; }
 
+  /**
+   * True when the last Render reported an error and composited none of the
+   * volume: an input or property it cannot render, or OpenGL failing to
+   * allocate or draw (GL_OUT_OF_MEMORY for an A-buffer, cell data or vertex
+   * buffer larger than the driver can give, or any other OpenGL error set
+   * during the frame; each is checked right after the call that can set it,
+   * and reported once per frame as an ErrorEvent naming the OpenGL error,
+   * what was being done and the size asked for). A failed frame leaves the
+   * window as the rest of the scene drew it, GetLastVolumeImage() empty;
+   * the next Render tries again (a smaller budget, image or mesh can make
+   * it succeed). False for an aborted frame and for a frame with nothing to
+   * draw.
+   */
+  bool GetLastRenderFailed() const { return this->LastRenderFailed; }
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -483,6 +498,7 @@ protected:
   vtkIdType NumberOfNonFiniteCells = 0;
   vtkIdType NumberOfCellsCoveringNoPixel = 0;
   bool LastRenderAborted = false;
+  bool LastRenderFailed = false;
 
   // The stages of Render, in order; the passes they use are internal
   // (ptRenderTarget, ptClassicPass, ptExactPass, ptABuffer).
