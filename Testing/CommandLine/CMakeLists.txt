@@ -59,7 +59,8 @@ set(pt_cli_render_cases
   background_grid
   cell_scalars
   tiny_mesh
-  progress_bar)
+  progress_bar
+  gl_out_of_memory)
 # Readers on ../shared/data.
 set(pt_cli_data_cases
   data_legacy_tetra

@@ -14,6 +14,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 
@@ -577,6 +578,62 @@ def case_progress_bar(c):
     check(b"\rptrender: reference render [" in seen, "no progress bar on a terminal")
     check(seen.endswith(b"\r"), "the bar's line is not cleared at the end")
     check(seen.strip(b" \r").count(b"\n") == 0, "the bar added lines")
+
+
+def peak_address_space(c, args):
+    """Runs ptrender with these arguments, polling its /proc status: (exit status, VmPeak bytes)."""
+    cmd = [c.exe] + [str(a) for a in args]
+    print("$ " + " ".join(cmd))
+    child = subprocess.Popen(cmd, cwd=c.dir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    peak = 0
+    while child.poll() is None:
+        try:
+            with open("/proc/%d/status" % child.pid) as f:
+                for line in f:
+                    if line.startswith("VmPeak:"):
+                        peak = max(peak, int(line.split()[1]) * 1024)
+        except (OSError, ValueError):
+            pass
+        time.sleep(0.01)
+    return child.returncode, peak
+
+
+def case_gl_out_of_memory(c):
+    """OpenGL out of memory for real (issue #12 item 7): ptrender's address space limited
+    (RLIMIT_AS) to what a run without the A-buffer peaks at plus 96 MiB, less than the
+    A-buffer's first allocation (8 fragments a pixel, 32 bytes: 256 MiB at 1024 x 1024), so
+    glBufferData fails with GL_OUT_OF_MEMORY. Exit status 1, one line naming it, no PNG; the
+    same run without the limit succeeds."""
+    if not sys.platform.startswith("linux"):
+        print("SKIP: needs Linux's /proc and RLIMIT_AS")
+        sys.exit(SKIP)
+    import resource
+
+    size = ["--size", 1024, 1024]
+    status, peak = peak_address_space(c, size + ["--sort", "mpvo", "--output", "probe.png"])
+    check(status == 0 and peak > 0, "the probe run failed (status %d)" % status)
+    limit = peak + 96 * 1024 * 1024
+    print("probe peak %d MiB, limit %d MiB" % (peak >> 20, limit >> 20))
+
+    def limited():
+        resource.setrlimit(resource.RLIMIT_AS, (limit, resource.getrlimit(resource.RLIMIT_AS)[1]))
+
+    args = size + ["--sort", "order-independent", "--output", "oom.png"]
+    cmd = [c.exe] + [str(a) for a in args]
+    print("$ (RLIMIT_AS %d MiB) %s" % (limit >> 20, " ".join(cmd)))
+    proc = subprocess.run(cmd, cwd=c.dir, capture_output=True, text=True, timeout=280,
+                          preexec_fn=limited)
+    print("status %d\n--- stderr\n%s" % (proc.returncode, proc.stderr.rstrip()))
+    check(proc.returncode == 1, "expected exit status 1, got %d" % proc.returncode)
+    lines = [line for line in proc.stderr.splitlines() if line.strip()]
+    check(len(lines) == 1, "expected one line on stderr, got %d" % len(lines))
+    check(lines[0].startswith("ptrender: error: rendering failed: "),
+          "stderr is not ptrender's rendering error: %r" % lines[0])
+    for word in ("GL_OUT_OF_MEMORY", "A-buffer", "MiB"):
+        check(word in lines[0], "stderr line lacks %r" % word)
+    check(not os.path.exists(c.path("oom.png")), "a PNG was written for the failed frame")
+    c.expect_success(args)
+    check(os.path.exists(c.path("oom.png")), "no PNG without the limit")
 
 
 def main():

@@ -17,3 +17,8 @@ pt_add_cxx_test(NAME RenderingPTMapperInput SOURCES TestPTMapperInput.cxx LABELS
 # Progress and abort between the mapper's batches of cells.
 pt_add_cxx_test(NAME RenderingPTMapperAbort SOURCES TestPTMapperAbort.cxx LABELS rendering
   LIBS VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::glew VTK::opengl)
+
+# OpenGL out of memory for real (RLIMIT_AS), an error and no frame composited;
+# the next frame right. Not under AddressSanitizer (it skips).
+pt_add_cxx_test(NAME RenderingPTMapperGLErrors SOURCES TestPTMapperGLErrors.cxx LABELS rendering
+  LIBS VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::glew VTK::opengl)
