@@ -398,7 +398,7 @@ inline int Composite(const SegmentIntegrator& integrator, std::vector<Segment>& 
   {
     double c[3];
     double t;
-    pieces += integrator.Integrate((seg.T1 - seg.T0) * lengthScale, seg.S0, seg.S1, c, t);
+    pieces += integrator.Integrate((seg.T1 - seg.T0) * lengthScale, seg.S0, seg.S1, c, t, T);
     C[0] += T * c[0];
     C[1] += T * c[1];
     C[2] += T * c[2];
@@ -667,14 +667,61 @@ bool ReferenceMesh::Validate(std::string& error) const
 }
 
 //------------------------------------------------------------------------------
+// The split scalars, with colour and clamped opacity evaluated there once:
+// between consecutive splits both are linear, so the values anywhere are a
+// lerp of two table entries, and the pieces of a segment need no search.
 void SegmentIntegrator::SetTransferFunction(const TransferFunction& tf)
 {
   this->TF = tf;
   this->Splits = tf.LinearPieceBreaks();
+  this->SplitValues.resize(this->Splits.size());
+  for (std::size_t k = 0; k < this->Splits.size(); ++k)
+  {
+    NodeValue& v = this->SplitValues[k];
+    tf.Color(this->Splits[k], v.Color);
+    v.Opacity = tf.ClampedOpacity(this->Splits[k]);
+  }
+}
+
+// Colour and clamped opacity at s; `upper` is the index of the first split
+// above s (std::upper_bound). Outside the splits both are constant.
+void SegmentIntegrator::ValueAt(double s, std::size_t upper, NodeValue& value) const
+{
+  const std::size_t n = this->Splits.size();
+  if (n == 0)
+  {
+    this->TF.Color(s, value.Color);
+    value.Opacity = this->TF.ClampedOpacity(s);
+    return;
+  }
+  if (upper == 0 || upper >= n || this->Splits[upper - 1] == s)
+  {
+    value = this->SplitValues[upper == 0 ? 0 : upper - 1];
+    return;
+  }
+  const NodeValue& a = this->SplitValues[upper - 1];
+  const NodeValue& b = this->SplitValues[upper];
+  const double t = (s - this->Splits[upper - 1]) / (this->Splits[upper] - this->Splits[upper - 1]);
+  for (int k = 0; k < 3; ++k)
+  {
+    value.Color[k] = a.Color[k] + t * (b.Color[k] - a.Color[k]);
+  }
+  value.Opacity = a.Opacity + t * (b.Opacity - a.Opacity);
 }
 
 void SegmentIntegrator::IntegratePiece(
   double length, double s0, double s1, double rgb[3], double& transmittance) const
+{
+  NodeValue v0, v1;
+  this->TF.Color(s0, v0.Color);
+  this->TF.Color(s1, v1.Color);
+  v0.Opacity = this->TF.ClampedOpacity(s0);
+  v1.Opacity = this->TF.ClampedOpacity(s1);
+  this->IntegrateValues(length, v0, v1, rgb, transmittance);
+}
+
+void SegmentIntegrator::IntegrateValues(double length, const NodeValue& front,
+  const NodeValue& back, double rgb[3], double& transmittance) const
 {
   rgb[0] = rgb[1] = rgb[2] = 0.0;
   transmittance = 1.0;
@@ -682,15 +729,14 @@ void SegmentIntegrator::IntegratePiece(
   {
     return;
   }
-  const double a0 = this->TF.ClampedOpacity(s0);
-  const double a1 = this->TF.ClampedOpacity(s1);
+  const double a0 = front.Opacity;
+  const double a1 = back.Opacity;
   if (a0 <= 0.0 && a1 <= 0.0)
   {
     return;
   }
-  double c0[3], c1[3];
-  this->TF.Color(s0, c0);
-  this->TF.Color(s1, c1);
+  const double* c0 = front.Color;
+  const double* c1 = back.Color;
 
   DepthFunction depth;
   depth.Set(this->TF.GetOpacityModel() == OpacityModel::LinearTau, this->TF.GetUnitDistance(), a0,
@@ -722,8 +768,13 @@ void SegmentIntegrator::IntegratePiece(
   }
 }
 
-int SegmentIntegrator::Integrate(
-  double length, double s0, double s1, double rgb[3], double& transmittance) const
+// The pieces in order along the segment: two binary searches for its ends,
+// then one step through the split table a piece (each split's values are
+// the end of one piece and the start of the next). The walk stops once the
+// transmittance in front of the segment times the segment's own so far is
+// 0: nothing behind can show.
+int SegmentIntegrator::Integrate(double length, double s0, double s1, double rgb[3],
+  double& transmittance, double front) const
 {
   rgb[0] = rgb[1] = rgb[2] = 0.0;
   transmittance = 1.0;
@@ -733,42 +784,51 @@ int SegmentIntegrator::Integrate(
   }
   const double lo = std::min(s0, s1);
   const double hi = std::max(s0, s1);
-  const auto first = std::upper_bound(this->Splits.begin(), this->Splits.end(), lo);
-  const auto last = std::lower_bound(this->Splits.begin(), this->Splits.end(), hi);
+  const auto begin = this->Splits.begin();
+  const auto first = std::upper_bound(begin, this->Splits.end(), lo);
+  const auto last = std::lower_bound(begin, this->Splits.end(), hi);
+  NodeValue v0, v1;
+  this->ValueAt(s0, static_cast<std::size_t>(std::upper_bound(begin, this->Splits.end(), s0) - begin), v0);
+  this->ValueAt(s1, static_cast<std::size_t>(std::upper_bound(begin, this->Splits.end(), s1) - begin), v1);
   if (!(lo < hi) || first >= last)
   {
-    this->IntegratePiece(length, s0, s1, rgb, transmittance);
+    this->IntegrateValues(length, v0, v1, rgb, transmittance);
     return 1;
   }
   const std::ptrdiff_t count = last - first;
-  double prevS = s0;
+  const std::ptrdiff_t firstIndex = first - begin;
+  const bool rising = s0 < s1;
   double prevU = 0.0;
+  NodeValue prev = v0;
   double T = 1.0;
-  for (std::ptrdiff_t i = 0; i <= count; ++i)
+  std::ptrdiff_t i = 0;
+  for (; i <= count; ++i)
   {
-    double s, u;
-    if (i == count)
+    const NodeValue* next = &v1;
+    double u = length;
+    if (i < count)
     {
-      s = s1;
-      u = length;
-    }
-    else
-    {
-      s = (s0 < s1) ? first[i] : first[count - 1 - i];
-      u = length * ((s - s0) / (s1 - s0));
+      const std::ptrdiff_t k = firstIndex + (rising ? i : count - 1 - i);
+      next = &this->SplitValues[static_cast<std::size_t>(k)];
+      u = length * ((this->Splits[static_cast<std::size_t>(k)] - s0) / (s1 - s0));
     }
     double c[3], t;
-    this->IntegratePiece(u - prevU, prevS, s, c, t);
+    this->IntegrateValues(u - prevU, prev, *next, c, t);
     for (int k = 0; k < 3; ++k)
     {
       rgb[k] += T * c[k];
     }
     T *= t;
-    prevS = s;
+    prev = *next;
     prevU = u;
+    if (front * T == 0.0)
+    {
+      ++i;
+      break;
+    }
   }
   transmittance = T;
-  return static_cast<int>(count + 1);
+  return static_cast<int>(i);
 }
 
 //------------------------------------------------------------------------------

@@ -177,17 +177,34 @@ public:
   /**
    * Premultiplied colour `rgb` and transmittance `transmittance` of a
    * segment of world length `length`, scalar s0 at its front and s1 at its
-   * back. Returns the number of pieces it was split into.
+   * back. Returns the number of pieces integrated. The work is two binary
+   * searches of the splits (for s0 and s1) and one step a piece: colour and
+   * opacity at every split are evaluated once, by SetTransferFunction, so a
+   * transfer function of N control points costs O(log N) a segment plus its
+   * pieces (one per split the segment's scalars cross: what exact
+   * integration needs). `front`, the transmittance in front of the segment
+   * (1 by default), stops the pieces once front * T is 0: none behind can
+   * change the pixel, and the count returned is the pieces integrated.
    */
-  int Integrate(double length, double s0, double s1, double rgb[3], double& transmittance) const;
+  int Integrate(double length, double s0, double s1, double rgb[3], double& transmittance,
+    double front = 1.0) const;
 
   /// One piece: no split scalar strictly between s0 and s1.
   void IntegratePiece(double length, double s0, double s1, double rgb[3], double& transmittance) const;
 
 private:
+  struct NodeValue
+  {
+    double Color[3];
+    double Opacity; // clamped (TransferFunction::ClampedOpacity)
+  };
+  void ValueAt(double s, std::size_t upper, NodeValue& value) const;
+  void IntegrateValues(double length, const NodeValue& front, const NodeValue& back, double rgb[3],
+    double& transmittance) const;
 
   TransferFunction TF;
   std::vector<double> Splits;
+  std::vector<NodeValue> SplitValues; // colour and clamped opacity at each split
   double Tolerance = 1e-8;
 };
 

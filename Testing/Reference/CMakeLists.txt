@@ -9,7 +9,8 @@ foreach (test IN ITEMS
     TestReferenceRobustness     # shared faces, edges, vertices; binning against brute force
     TestReferenceOpaqueLayer    # opaque geometry: per-pixel depth limits and background
     TestReferenceWrapper        # vtkPTReferenceRenderer: errors, orientation
-    TestReferenceProgress)      # vtkPTReferenceRenderer: progress events, abort
+    TestReferenceProgress       # vtkPTReferenceRenderer: progress events, abort
+    TestReferenceTransferNodes) # 10,000 control points: pieces a segment, opaque stop
   pt_add_cxx_test(NAME ${test} SOURCES ${test}.cxx LABELS "reference;unit")
 endforeach ()
 
