@@ -1,12 +1,14 @@
 #include "ptTransferFunction.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace pt
 {
@@ -69,19 +71,54 @@ void TransferFunction::SetOpacityPoints(const std::vector<double>& s, const std:
 
 void TransferFunction::ToVolumeProperty(vtkVolumeProperty* property, int component) const
 {
+  // VTK's AddRGBPoint and AddPoint sort all nodes after each one (10,000
+  // nodes took 20 s); strictly increasing nodes, which need no duplicate
+  // check, go in at once, the same nodes (midpoint 0.5, sharpness 0).
   vtkNew<vtkColorTransferFunction> color;
   color->SetColorSpaceToRGB();
   color->ClampingOn();
-  for (std::size_t i = 0; i < this->ColorS.size(); ++i)
+  if (std::adjacent_find(this->ColorS.begin(), this->ColorS.end(), std::greater_equal<double>()) ==
+    this->ColorS.end())
   {
-    const auto& rgb = this->ColorValues[i];
-    color->AddRGBPoint(this->ColorS[i], rgb[0], rgb[1], rgb[2]);
+    vtkNew<vtkDoubleArray> x;
+    vtkNew<vtkDoubleArray> rgb;
+    rgb->SetNumberOfComponents(3);
+    for (std::size_t i = 0; i < this->ColorS.size(); ++i)
+    {
+      x->InsertNextValue(this->ColorS[i]);
+      rgb->InsertNextTuple(this->ColorValues[i].data());
+    }
+    color->AllowDuplicateScalarsOn(); // AddRGBPoints' condition: no duplicate check
+    color->AddRGBPoints(x, rgb);
+    color->AllowDuplicateScalarsOff();
+  }
+  else
+  {
+    for (std::size_t i = 0; i < this->ColorS.size(); ++i)
+    {
+      const auto& rgb = this->ColorValues[i];
+      color->AddRGBPoint(this->ColorS[i], rgb[0], rgb[1], rgb[2]);
+    }
   }
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->ClampingOn();
-  for (std::size_t i = 0; i < this->OpacityS.size(); ++i)
+  if (std::adjacent_find(this->OpacityS.begin(), this->OpacityS.end(),
+        std::greater_equal<double>()) == this->OpacityS.end())
   {
-    opacity->AddPoint(this->OpacityS[i], this->OpacityValues[i]);
+    std::vector<double> xy;
+    for (std::size_t i = 0; i < this->OpacityS.size(); ++i)
+    {
+      xy.push_back(this->OpacityS[i]);
+      xy.push_back(this->OpacityValues[i]);
+    }
+    opacity->FillFromDataPointer(static_cast<int>(this->OpacityS.size()), xy.data());
+  }
+  else
+  {
+    for (std::size_t i = 0; i < this->OpacityS.size(); ++i)
+    {
+      opacity->AddPoint(this->OpacityS[i], this->OpacityValues[i]);
+    }
   }
   property->SetColor(component, color);
   property->SetScalarOpacity(component, opacity);
