@@ -97,7 +97,7 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee, vtkObject* ow
     this->Size[1] = height;
   }
   // A failed allocation (ptGLError.h): no check this frame, and the frame
-  // fails (GetFailed); the next Begin allocates again.
+  // fails (TakeFailure); the next Begin allocates again.
   if (!CheckGLErrors(owner, "allocating the order check's counter and images",
         2 * sizeof(GLuint) * static_cast<std::size_t>(width) * height))
   {

@@ -65,12 +65,17 @@ public:
    * cleared, the counter zeroed, both bound, and this check active, so that
    * the blending programs made until Finish check (GetActive). False when
    * guarantee is None, and when OpenGL cannot allocate the images: then
-   * with an error on owner (ptGLError.h) and GetFailed() true, and the
+   * with an error on owner (ptGLError.h) and TakeFailure() true, and the
    * frame must not be drawn.
    */
   bool Begin(int width, int height, Guarantee guarantee, vtkObject* owner);
-  /// True when the last Begin failed on an OpenGL error (reported).
-  bool GetFailed() const { return this->Failed; }
+  /// True once after a Begin that failed on an OpenGL error (reported); then false again.
+  bool TakeFailure()
+  {
+    const bool failed = this->Failed;
+    this->Failed = false;
+    return failed;
+  }
   /// After the drawing: the number of order violations counted; inactive again.
   std::uint32_t Finish();
 

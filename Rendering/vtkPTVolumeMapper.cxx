@@ -851,7 +851,7 @@ bool vtkPTVolumeMapper::DrawCells(
     impl.FramesSinceFailedCheck = 0;
     checkedImage = true;
   }
-  else if (impl.OrderCheck.GetFailed())
+  else if (impl.OrderCheck.TakeFailure())
   {
     return false; // OpenGL could not allocate the check's images (reported)
   }
