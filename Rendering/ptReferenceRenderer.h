@@ -71,6 +71,16 @@
  * screen bounding box of their part between the near and far planes (so a
  * tetrahedron partly behind the eye has a bounded box); each pixel tests the
  * candidates of its tile.
+ *
+ * Cost: a pixel tests its tile's candidates; each segment it keeps costs two
+ * binary searches of the transfer function's N split scalars and one step
+ * of a table of their colours and opacities a piece, a piece one
+ * Gauss-Kronrod rule (at most 4096 bisections); a ray stops once its
+ * transmittance is 0. So a ray costs O(candidates + segments log N +
+ * pieces), its pieces being its segments plus the split scalars their
+ * scalar ranges hold: what exact integration of a piecewise-linear function
+ * needs, with no factor N of its own (TestReferenceTransferNodes counts
+ * them). Progress and abort between chunks: SetProgressCallback.
  */
 #ifndef ptReferenceRenderer_h
 #define ptReferenceRenderer_h
