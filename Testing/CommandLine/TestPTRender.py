@@ -607,6 +607,10 @@ def case_gl_out_of_memory(c):
     if not sys.platform.startswith("linux"):
         print("SKIP: needs Linux's /proc and RLIMIT_AS")
         sys.exit(SKIP)
+    if "ASAN_OPTIONS" in os.environ or "libasan" in os.environ.get("LD_PRELOAD", ""):
+        # AddressSanitizer reserves terabytes of address space for its shadow.
+        print("SKIP: RLIMIT_AS cannot be used under AddressSanitizer")
+        sys.exit(SKIP)
     import resource
 
     size = ["--size", 1024, 1024]
