@@ -48,6 +48,8 @@
 #include <cstdint>
 #include <string>
 
+class vtkObject;
+
 namespace pt
 {
 
@@ -72,9 +74,18 @@ public:
    * target, drawn to as its second buffer until Finish), the counter
    * zeroed, both bound, and this check active, so that the blending
    * programs made until Finish check (GetActive). False when guarantee is
-   * None.
+   * None, and when OpenGL cannot allocate the per-pixel values: then with
+   * an error on owner (ptGLError.h) and TakeFailure() true, and the frame
+   * must not be drawn.
    */
-  bool Begin(int width, int height, Guarantee guarantee);
+  bool Begin(int width, int height, Guarantee guarantee, vtkObject* owner);
+  /// True once after a Begin that failed on an OpenGL error (reported); then false again.
+  bool TakeFailure()
+  {
+    const bool failed = this->Failed;
+    this->Failed = false;
+    return failed;
+  }
   /// After the drawing: the number of order violations counted; inactive again.
   std::uint32_t Finish();
   /**
@@ -106,6 +117,7 @@ private:
   GLuint Counter = 0; // atomic counter buffer: the violations
   int Size[2] = { 0, 0 };
   Guarantee Kind = Guarantee::None;
+  bool Failed = false;
 };
 
 } // namespace pt

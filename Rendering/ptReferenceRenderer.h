@@ -71,6 +71,16 @@
  * screen bounding box of their part between the near and far planes (so a
  * tetrahedron partly behind the eye has a bounded box); each pixel tests the
  * candidates of its tile.
+ *
+ * Cost: a pixel tests its tile's candidates; each segment it keeps costs two
+ * binary searches of the transfer function's N split scalars and one step
+ * of a table of their colours and opacities a piece, a piece one
+ * Gauss-Kronrod rule (at most 4096 bisections); a ray stops once its
+ * transmittance is 0. So a ray costs O(candidates + segments log N +
+ * pieces), its pieces being its segments plus the split scalars their
+ * scalar ranges hold: what exact integration of a piecewise-linear function
+ * needs, with no factor N of its own (TestReferenceTransferNodes counts
+ * them). Progress and abort between chunks: SetProgressCallback.
  */
 #ifndef ptReferenceRenderer_h
 #define ptReferenceRenderer_h
@@ -177,17 +187,34 @@ public:
   /**
    * Premultiplied colour `rgb` and transmittance `transmittance` of a
    * segment of world length `length`, scalar s0 at its front and s1 at its
-   * back. Returns the number of pieces it was split into.
+   * back. Returns the number of pieces integrated. The work is two binary
+   * searches of the splits (for s0 and s1) and one step a piece: colour and
+   * opacity at every split are evaluated once, by SetTransferFunction, so a
+   * transfer function of N control points costs O(log N) a segment plus its
+   * pieces (one per split the segment's scalars cross: what exact
+   * integration needs). `front`, the transmittance in front of the segment
+   * (1 by default), stops the pieces once front * T is 0: none behind can
+   * change the pixel, and the count returned is the pieces integrated.
    */
-  int Integrate(double length, double s0, double s1, double rgb[3], double& transmittance) const;
+  int Integrate(double length, double s0, double s1, double rgb[3], double& transmittance,
+    double front = 1.0) const;
 
   /// One piece: no split scalar strictly between s0 and s1.
   void IntegratePiece(double length, double s0, double s1, double rgb[3], double& transmittance) const;
 
 private:
+  struct NodeValue
+  {
+    double Color[3];
+    double Opacity; // clamped (TransferFunction::ClampedOpacity)
+  };
+  void ValueAt(double s, std::size_t upper, NodeValue& value) const;
+  void IntegrateValues(double length, const NodeValue& front, const NodeValue& back, double rgb[3],
+    double& transmittance) const;
 
   TransferFunction TF;
   std::vector<double> Splits;
+  std::vector<NodeValue> SplitValues; // colour and clamped opacity at each split
   double Tolerance = 1e-8;
 };
 

@@ -251,6 +251,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // As vtkAlgorithm's executive does before each execution.
   this->AbortExecute = 0;
   this->LastRenderAborted = false;
+  this->LastRenderFailed = true; // until the frame is drawn (or has nothing to draw)
   if (!GetBlendModeName(this->BlendMode))
   {
     this->InputError(Message() << "Blend mode " << this->BlendMode
@@ -270,6 +271,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->NumberOfTetrahedra = impl.Mesh.GetNumberOfCells();
   if (this->NumberOfTetrahedra == 0)
   {
+    this->LastRenderFailed = false;
     return;
   }
   // The frame's time, against the time allocated to it, picks the next
@@ -299,6 +301,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     // Maximum, minimum, average: no visibility order (RenderIntensity).
     const bool drawn = this->RenderIntensity(ren, vol, frame);
+    this->LastRenderFailed = !drawn;
     total->StopTimer();
     frameTimer->StopTimer();
     this->LastRenderTime = total->GetElapsedTime();
@@ -336,6 +339,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // float buffer, then composited over the window (section 2.6) [draw].
   stage->StartTimer();
   const bool drawn = this->DrawVolume(ren, pass, frame);
+  this->LastRenderFailed = !drawn;
   stage->StopTimer();
   this->LastDecomposeTime += frame.BatchTime;
   this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime;
@@ -881,7 +885,7 @@ bool vtkPTVolumeMapper::DrawCells(
   bool checkedImage = false;
   int repair[4] = { 0, 0, frame.Size[0], frame.Size[1] }; // what the A-buffer draws
   if (this->Ordering == ORDERING_AUTOMATIC && !checkFailedLately &&
-    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee()))
+    impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee(), this))
   {
     ok = draw(nullptr);
     this->LastNumberOfOrderViolations = static_cast<vtkIdType>(impl.OrderCheck.Finish());
@@ -911,6 +915,10 @@ bool vtkPTVolumeMapper::DrawCells(
       repair[3] = frame.Size[1];
     }
   }
+  else if (impl.OrderCheck.TakeFailure())
+  {
+    return false; // OpenGL could not allocate the check's images (reported)
+  }
   const bool repairing = checkedImage && (repair[2] < frame.Size[0] || repair[3] < frame.Size[1]);
 
   // 2. The A-buffer; a second try when the lists outgrew their storage but
@@ -929,9 +937,9 @@ bool vtkPTVolumeMapper::DrawCells(
        tryLists && !resolved && !overflowed && !this->LastRenderAborted && attempt < 2; ++attempt)
   {
     if (!impl.ABuffer.Begin(frame.Size[0], frame.Size[1], this->ABufferMemoryBudget,
-          static_cast<std::size_t>(this->LastABufferFragments), repair))
+          static_cast<std::size_t>(this->LastABufferFragments), this, repair))
     {
-      break;
+      return false; // OpenGL could not allocate the lists (reported)
     }
     ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     {
@@ -948,6 +956,10 @@ bool vtkPTVolumeMapper::DrawCells(
       const pt::ABuffer::Outcome outcome =
         impl.ABuffer.Resolve(renWin, impl.Target.GetColor(), this->ABufferMemoryBudget, this);
       this->LastABufferFragments = static_cast<vtkIdType>(impl.ABuffer.GetFragments());
+      if (outcome == pt::ABuffer::Outcome::Failed)
+      {
+        return false; // reported
+      }
       resolved = outcome == pt::ABuffer::Outcome::Resolved;
       overflowed = outcome == pt::ABuffer::Outcome::FallBack;
     }
@@ -1167,6 +1179,8 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridBars: " << this->GridBars << " planes, colour " << this->GridBarsColor[0]
      << " " << this->GridBarsColor[1] << " " << this->GridBarsColor[2] << ", width "
      << this->GridBarsWidth << " of the diagonal\n";
+  os << indent << "Last frame failed: " << (this->LastRenderFailed ? "yes" : "no")
+     << ", aborted: " << (this->LastRenderAborted ? "yes" : "no") << "\n";
   os << indent << "Last stage times (s): sort " << this->LastSortTime << ", decompose "
      << this->LastDecomposeTime << ", draw " << this->LastDrawTime << ", total "
      << this->LastRenderTime << "\n";
