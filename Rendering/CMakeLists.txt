@@ -13,6 +13,7 @@ set(sources
   ptPixelCentres.cxx
   ptRayIntegration.cxx
   ptReferenceRenderer.cxx
+  ptShading.cxx
   ptTetraClassification.cxx
   ptTetraGeometry.cxx
   ptThickPoint.cxx
@@ -24,6 +25,7 @@ set(headers
   ptPixelCentres.h
   ptRayIntegration.h
   ptReferenceRenderer.h
+  ptShading.h
   ptTetraClassification.h
   ptTetraGeometry.h
   ptThickPoint.h
@@ -70,7 +72,8 @@ set(shader_files
   glsl/ptFullScreenVS.glsl
   glsl/ptCellRayFS.glsl
   glsl/ptIntensityFS.glsl
-  glsl/ptIntensityResolveFS.glsl)
+  glsl/ptIntensityResolveFS.glsl
+  glsl/ptShadingFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

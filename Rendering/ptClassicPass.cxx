@@ -5,6 +5,7 @@
 #include "ptMeshCache.h"
 #include "ptOrderCheck.h"
 #include "ptPixelCentres.h"
+#include "ptShading.h"
 #include "ptTetraClassification.h"
 #include "ptThickPoint.h"
 
@@ -23,6 +24,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 
 namespace pt
 {
@@ -122,6 +124,8 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   const IntegrationForm form = this->Form;
   const vtkIdType* order = frame.Order;
   const TransferFunction& tf = mesh.Transfer;
+  const ShadingModel& shading = frame.Shading;
+  const bool shaded = shading.Enabled;
 
   vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
     vtkIdType localTriangles = 0, localBehind = 0, localDegenerate = 0, localTransparent = 0,
@@ -201,6 +205,31 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         }
       }
 
+      // Shading: one lighting for the whole cell (its constant gradient,
+      // the ray from the eye to its centroid), the colour's affine map
+      // applied to every vertex's colour (ptShading.h).
+      double shadeScale[3] = { 1.0, 1.0, 1.0 }, shadeOffset[3] = { 0.0, 0.0, 0.0 };
+      if (shaded && drawn)
+      {
+        double gradient[3], ray[3];
+        TetraScalarGradient(world, scalar, gradient);
+        for (int k = 0; k < 3; ++k)
+        {
+          ray[k] = this->Parallel ? this->ViewDirection[k]
+                                  : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
+              this->CameraPosition[k];
+        }
+        const double length = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
+        for (int k = 0; k < 3 && length > 0.0; ++k)
+        {
+          ray[k] /= length;
+        }
+        shading.Factors(gradient, ray, shadeScale, shadeOffset);
+      }
+      auto lit = [&](int k, double c) {
+        return static_cast<float>(shadeScale[k] * c + shadeOffset[k]);
+      };
+
       // The four corners: on the outline, zero thickness, opacity 0, the
       // colour of their own scalar (section 2.6).
       for (int v = 0; v < 4; ++v)
@@ -210,9 +239,9 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         out[0] = static_cast<float>(ndc[v][0]);
         out[1] = static_cast<float>(ndc[v][1]);
         out[2] = static_cast<float>(ndc[v][2]);
-        out[3] = mesh.PointColor[3 * p + 0];
-        out[4] = mesh.PointColor[3 * p + 1];
-        out[5] = mesh.PointColor[3 * p + 2];
+        out[3] = lit(0, mesh.PointColor[3 * p + 0]);
+        out[4] = lit(1, mesh.PointColor[3 * p + 1]);
+        out[5] = lit(2, mesh.PointColor[3 * p + 2]);
         out[6] = 0.0f;
       }
       float* depths =
@@ -242,9 +271,9 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         thick[0] = static_cast<float>(projected.ThickNDC[0]);
         thick[1] = static_cast<float>(projected.ThickNDC[1]);
         thick[2] = static_cast<float>(projected.ThickNDC[2]);
-        thick[3] = static_cast<float>(c[0]);
-        thick[4] = static_cast<float>(c[1]);
-        thick[5] = static_cast<float>(c[2]);
+        thick[3] = lit(0, c[0]);
+        thick[4] = lit(1, c[1]);
+        thick[5] = lit(2, c[2]);
         thick[6] = static_cast<float>(alpha);
         if (checking)
         {

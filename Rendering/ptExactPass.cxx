@@ -25,6 +25,7 @@
 #include "ptCellRayFS.h"
 #include "ptExactFS.h"
 #include "ptExactVS.h"
+#include "ptShadingFS.h"
 
 #include <algorithm>
 #include <atomic>
@@ -312,6 +313,10 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec",
     "#define PT_CELL_CHUNKS " + std::to_string(std::max(1, this->NumberOfChunks)) + "\n" +
       ptCellRayFS);
+  // Shading: the exact method's own shader only (the intensity modes are not lit, as in VTK).
+  const bool shaded = !this->FragmentShader && frame.Shading.Enabled;
+  vtkShaderProgram::Substitute(fragment, "//PT::Shading::Dec",
+    shaded ? std::string("#define PT_SHADING 1\n") + ptShadingFS : std::string("\n"));
   vtkShaderProgram* program =
     ABuffer::ReadyProgram(renWin, ptExactVS, fragment.c_str(), abuffer != nullptr);
   if (!program)
@@ -329,6 +334,10 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
     static_cast<float>(std::min(std::max(mesh.Transfer.GetUnitDistance(), 1e-30), 1e30)));
   program->SetUniformi("opacityModel", this->LinearTau ? 1 : 0);
   program->SetUniformf("maximumOpacity", static_cast<float>(TransferFunction::MaximumOpacity));
+  if (shaded)
+  {
+    this->SetShadingUniforms(program, frame.Shading);
+  }
 
   // Every sampler bound: those of absent chunks to the first one's unit
   // (never read; two samplers of different types on one unit would be an
@@ -679,6 +688,37 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
   const float viewport[4] = { 0.0f, 0.0f, static_cast<float>(frame.Size[0]),
     static_cast<float>(frame.Size[1]) };
   program->SetUniform4f("viewport", viewport);
+}
+
+// The lighting model's uniforms (glsl/ptShadingFS.glsl), world coordinates
+// (the shader's are the world's shifted to the mesh centre: directions are
+// the same).
+void ExactPass::SetShadingUniforms(vtkShaderProgram* program, const ShadingModel& shading)
+{
+  program->SetUniformi("shadingDefault", shading.DefaultLighting ? 1 : 0);
+  program->SetUniformi("shadingTwoSided", shading.TwoSided ? 1 : 0);
+  const float coefficients[4] = { static_cast<float>(shading.Ambient),
+    static_cast<float>(shading.Diffuse), static_cast<float>(shading.Specular),
+    static_cast<float>(shading.SpecularPower) };
+  program->SetUniform4f("shadingCoefficients", coefficients);
+  program->SetUniformi("shadingLightCount", shading.NumberOfLights);
+  float direction[MaxShadingLights][3], ambient[MaxShadingLights][3],
+    diffuse[MaxShadingLights][3], specular[MaxShadingLights][3];
+  for (int i = 0; i < MaxShadingLights; ++i)
+  {
+    const ShadingLight& light = shading.Lights[i];
+    for (int k = 0; k < 3; ++k)
+    {
+      direction[i][k] = static_cast<float>(light.Direction[k]);
+      ambient[i][k] = static_cast<float>(light.Ambient[k]);
+      diffuse[i][k] = static_cast<float>(light.Diffuse[k]);
+      specular[i][k] = static_cast<float>(light.Specular[k]);
+    }
+  }
+  program->SetUniform3fv("shadingLightDirection", MaxShadingLights, direction);
+  program->SetUniform3fv("shadingLightAmbient", MaxShadingLights, ambient);
+  program->SetUniform3fv("shadingLightDiffuse", MaxShadingLights, diffuse);
+  program->SetUniform3fv("shadingLightSpecular", MaxShadingLights, specular);
 }
 
 void ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*)

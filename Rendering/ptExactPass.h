@@ -16,6 +16,7 @@
 #define ptExactPass_h
 
 #include "ptCellPass.h"
+#include "ptShading.h"
 
 #include "vtkNew.h"
 
@@ -62,6 +63,7 @@ private:
   void UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh);
   void UploadTransferFunction(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh);
   void SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame);
+  void SetShadingUniforms(vtkShaderProgram* program, const ShadingModel& shading);
 
   bool LinearTau = false;
   const char* FragmentShader = nullptr;

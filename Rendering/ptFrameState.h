@@ -13,6 +13,7 @@
 #ifndef ptFrameState_h
 #define ptFrameState_h
 
+#include "ptShading.h"
 #include "ptViewTransform.h"
 
 #include "vtkType.h" // For vtkIdType
@@ -69,6 +70,10 @@ struct FrameState
   /// Every fragment goes to the A-buffer, no cell order needed (the sort's
   /// order is then only the fallback's).
   bool OrderIndependent = false;
+
+  /// Shading (vtkVolumeProperty::GetShade) with the renderer's lights, in
+  /// world coordinates (ptShading.h); off unless the mapper sets it.
+  ShadingModel Shading;
 
   /// Counts of the last drawing of the cells (each drawing starts again).
   CellCounts Counts;

@@ -266,6 +266,7 @@ struct PreparedTet
   double Fixed[4]; // perspective: A_k for the eye; parallel: B_k for the view direction
   double SMin;
   double SMax;
+  double Gradient[3]; // of the scalar: sum of W_k M_k
   int X0, X1, Y0, Y1; // pixel bounding box (inclusive); X0 > X1 when culled
   unsigned char Tie;  // bit k: inside when A_k = B_k = 0 exactly
 };
@@ -288,6 +289,7 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
   tet.SMin = std::min(std::min(s[0], s[1]), std::min(s[2], s[3]));
   tet.SMax = std::max(std::max(s[0], s[1]), std::max(s[2], s[3]));
   tet.Tie = 0;
+  tet.Gradient[0] = tet.Gradient[1] = tet.Gradient[2] = 0.0;
   for (int k = 0; k < 4; ++k)
   {
     int f[3];
@@ -327,6 +329,10 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
       tet.P[k][i] = a[i];
     }
     tet.W[k] = s[k] / std::fabs(g);
+    for (int i = 0; i < 3; ++i)
+    {
+      tet.Gradient[i] += tet.W[k] * tet.M[k][i];
+    }
     // Symbolic perturbation for a ray lying exactly in the plane: inside
     // for the tetrahedron whose inward normal is lexicographically
     // positive. The other tetrahedron of the face has the opposite normal.
@@ -343,6 +349,7 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
 struct Segment
 {
   double T0, T1, S0, S1;
+  const double* Gradient; // the cell's (PreparedTet), for shading
   bool operator<(const Segment& o) const { return this->T0 < o.T0 || (this->T0 == o.T0 && this->T1 < o.T1); }
 };
 
@@ -381,15 +388,20 @@ inline bool Intersect(const PreparedTet& tet, const double A[4], const double B[
   }
   seg.T0 = enter;
   seg.T1 = exit;
+  seg.Gradient = tet.Gradient;
   seg.S0 = std::min(std::max(s0, tet.SMin), tet.SMax);
   seg.S1 = std::min(std::max(s1, tet.SMin), tet.SMax);
   return true;
 }
 
-// Front-to-back compositing of the sorted segments of one ray.
+// Front-to-back compositing of the sorted segments of one ray (direction
+// `direction`), lit by `shading` when it is on.
 inline int Composite(const SegmentIntegrator& integrator, std::vector<Segment>& segs,
-  double lengthScale, const double background[3], double rgba[4])
+  double lengthScale, const double background[3], double rgba[4], const ShadingModel& shading,
+  const double direction[3])
 {
+  double ray[3] = { direction[0], direction[1], direction[2] };
+  Normalize(ray);
   std::sort(segs.begin(), segs.end());
   double C[3] = { 0.0, 0.0, 0.0 };
   double T = 1.0;
@@ -399,6 +411,16 @@ inline int Composite(const SegmentIntegrator& integrator, std::vector<Segment>& 
     double c[3];
     double t;
     pieces += integrator.Integrate((seg.T1 - seg.T0) * lengthScale, seg.S0, seg.S1, c, t);
+    if (shading.Enabled)
+    {
+      // The colour's affine map, constant on the segment (ptShading.h).
+      double scale[3], offset[3];
+      shading.Factors(seg.Gradient, ray, scale, offset);
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = scale[k] * c[k] + offset[k] * (1.0 - t);
+      }
+    }
     C[0] += T * c[0];
     C[1] += T * c[1];
     C[2] += T * c[2];
@@ -775,9 +797,12 @@ int SegmentIntegrator::Integrate(
 void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
 {
   std::vector<Segment> segs;
+  std::vector<std::array<double, 3>> gradients;
   if (this->Mesh)
   {
     const std::int64_t n = static_cast<std::int64_t>(this->Mesh->Tetrahedra.size());
+    // The segments' gradients outlive each tet here (no reallocation).
+    gradients.reserve(static_cast<std::size_t>(n));
     for (std::int64_t c = 0; c < n; ++c)
     {
       PreparedTet tet;
@@ -794,6 +819,8 @@ void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
       Segment seg;
       if (Intersect(tet, A, B, ray.TMin, ray.TMax, seg))
       {
+        gradients.push_back({ tet.Gradient[0], tet.Gradient[1], tet.Gradient[2] });
+        seg.Gradient = gradients.back().data();
         segs.push_back(seg);
       }
     }
@@ -804,7 +831,8 @@ void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
     Project(this->Integrator, MakeIntensityParameters(this->Blend, this->AverageRange, this->Mesh), segs, lengthScale, this->Background, rgba);
     return;
   }
-  Composite(this->Integrator, segs, lengthScale, this->Background, rgba);
+  Composite(this->Integrator, segs, lengthScale, this->Background, rgba, this->Shading,
+    ray.Direction);
 }
 
 
@@ -1084,7 +1112,8 @@ bool ReferenceRenderer::Render(std::string& error)
             }
             else
             {
-              localPieces += Composite(this->Integrator, segs, lengthScale, background, px);
+              localPieces += Composite(this->Integrator, segs, lengthScale, background, px,
+                this->Shading, ray.Direction);
             }
           }
         }

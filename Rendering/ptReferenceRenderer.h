@@ -67,6 +67,12 @@
  * background with alpha 0; the result is composited over the background
  * like the composite image: RGB = C + (1 - A) background.
  *
+ * Shading (SetShading, ptShading.h): under the composite mode, each
+ * segment's premultiplied colour C and transmittance T become
+ * Scale C + Offset (1 - T), the colour's affine map from the cell's
+ * gradient (in double, from the four vertices), the lights and the pixel's
+ * unit ray: exact, as the map is constant on the segment.
+ *
  * Acceleration: tetrahedra are binned into 16 x 16 pixel tiles by the
  * screen bounding box of their part between the near and far planes (so a
  * tetrahedron partly behind the eye has a bounded box); each pixel tests the
@@ -76,6 +82,7 @@
 #define ptReferenceRenderer_h
 
 #include "ptCamera.h"
+#include "ptShading.h"
 #include "ptTransferFunction.h"
 #include "vtkPTRenderingModule.h" // For export macro
 
@@ -238,6 +245,9 @@ public:
   }
   void SetRelativeTolerance(double tolerance) { this->Integrator.SetRelativeTolerance(tolerance); }
   void SetBlendMode(BlendMode mode) { this->Blend = mode; }
+  /// Shading of the composite mode (ptShading.h); default off.
+  void SetShading(const ShadingModel& shading) { this->Shading = shading; }
+  const ShadingModel& GetShading() const { return this->Shading; }
   BlendMode GetBlendMode() const { return this->Blend; }
   /// Average: only scalars in [lo, hi] count (default: all).
   void SetAverageRange(double lo, double hi)
@@ -307,6 +317,7 @@ private:
   const ReferenceMesh* Mesh = nullptr;
   SegmentIntegrator Integrator;
   BlendMode Blend = BlendMode::Composite;
+  ShadingModel Shading;
   double AverageRange[2] = { -1e300, 1e300 };
   pt::Camera Camera;
   int Width = 0;

@@ -11,6 +11,7 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -65,11 +66,13 @@ vtkPTReferenceRenderer::~vtkPTReferenceRenderer()
   this->SetInputData(nullptr);
   this->SetVolumeProperty(nullptr);
   this->SetCamera(nullptr);
+  this->SetLights(nullptr);
   this->SetScalarArrayName(nullptr);
 }
 
 vtkCxxSetObjectMacro(vtkPTReferenceRenderer, VolumeProperty, vtkVolumeProperty);
 vtkCxxSetObjectMacro(vtkPTReferenceRenderer, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkPTReferenceRenderer, Lights, vtkLightCollection);
 
 void vtkPTReferenceRenderer::SetInputData(vtkUnstructuredGrid* input)
 {
@@ -396,6 +399,17 @@ int vtkPTReferenceRenderer::RenderImage()
   static const pt::BlendMode modes[] = { pt::BlendMode::Composite, pt::BlendMode::Maximum,
     pt::BlendMode::Minimum, pt::BlendMode::Average };
   renderer.SetBlendMode(modes[this->BlendMode]);
+  // Shading (composite only, as VTK's GPU ray cast mapper): the property's
+  // coefficients and the lights, placed for this camera.
+  std::string shadingWarning;
+  pt::ShadingModel shading = pt::MakeShading(this->VolumeProperty, this->Lights, cam,
+    this->TwoSidedLighting != 0, shadingWarning);
+  shading.Enabled = shading.Enabled && this->BlendMode == COMPOSITE_BLEND;
+  if (shading.Enabled && !shadingWarning.empty())
+  {
+    vtkWarningMacro("Shading: " << shadingWarning << ".");
+  }
+  renderer.SetShading(shading);
   renderer.SetAverageRange(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
   renderer.SetNumberOfThreads(this->NumberOfThreads);
   if (!this->UpdateOpaqueLayer(cam))
@@ -521,6 +535,8 @@ void vtkPTReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VolumeProperty: " << this->VolumeProperty << "\n";
   os << indent << "OpacityModel: " << this->OpacityModel << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";
+  os << indent << "Lights: " << this->Lights << " (nullptr: a headlight)\n";
+  os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";
   os << indent << "AverageIPScalarRange: " << this->AverageIPScalarRange[0] << " "
      << this->AverageIPScalarRange[1] << "\n";
   os << indent << "Camera: " << this->Camera << "\n";

@@ -61,6 +61,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkCamera;
+class vtkLightCollection;
 class vtkDataArray;
 class vtkFloatArray;
 class vtkImageData;
@@ -143,6 +144,27 @@ public:
   /// The camera (its clipping range is used as it is).
   void SetCamera(vtkCamera* camera);
   vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /**
+   * Shading: when the volume property's Shade is on (composite blend only),
+   * its Ambient, Diffuse, Specular and SpecularPower and these lights light
+   * the emission from each cell's gradient, in the model of VTK's GPU ray
+   * cast mapper (ptShading.h), as vtkPTVolumeMapper does. nullptr (default)
+   * stands for the headlight a vtkRenderer creates when it has none; a
+   * renderer's GetLights() lights as that renderer does (headlights and
+   * camera lights follow SetCamera's camera).
+   */
+  void SetLights(vtkLightCollection* lights);
+  vtkGetObjectMacro(Lights, vtkLightCollection);
+  ///@}
+
+  ///@{
+  /// Two-sided lighting, as vtkRenderer's (default on).
+  vtkSetMacro(TwoSidedLighting, vtkTypeBool);
+  vtkGetMacro(TwoSidedLighting, vtkTypeBool);
+  vtkBooleanMacro(TwoSidedLighting, vtkTypeBool);
   ///@}
 
   ///@{
@@ -252,6 +274,8 @@ protected:
   int BlendMode = COMPOSITE_BLEND;
   double AverageIPScalarRange[2] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MAX };
   vtkCamera* Camera = nullptr;
+  vtkLightCollection* Lights = nullptr;
+  vtkTypeBool TwoSidedLighting = 1;
   int Size[2] = { 300, 300 };
   double Background[3] = { 0.0, 0.0, 0.0 };
   double RelativeTolerance = 1e-8;

@@ -76,6 +76,7 @@ struct vtkPTVolumeMapper::Internals
   std::uint64_t FailedCheck[3] = { 0, 0, 0 };
   int FramesSinceFailedCheck = -1; // -1: no failed check remembered
   bool WarnedNoABuffer = false;
+  std::string ShadingWarning; // said once per distinct text (pt::MakeShading)
   std::string LastInputError; // InputError: the message and the state it was said in
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   vtkWindow* Context = nullptr;
@@ -281,6 +282,19 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   impl.Classic.SetIntegrationForm(
     this->IntegrationForm == LINEAR ? pt::IntegrationForm::Linear : pt::IntegrationForm::Exponential);
   impl.Exact.SetLinearTau(this->OpacityModel == OPACITY_MODEL_LINEAR_TAU);
+  // Shading (the property's Shade; composite only, as VTK's GPU ray cast
+  // mapper): the renderer's lights, placed for its camera (ptShading.h).
+  {
+    std::string warning;
+    frame.Shading = pt::MakeShading(vol->GetProperty(), ren->GetLights(), frame.Camera,
+      ren->GetTwoSidedLighting() != 0, warning);
+    frame.Shading.Enabled = frame.Shading.Enabled && this->BlendMode == COMPOSITE_BLEND;
+    if (frame.Shading.Enabled && !warning.empty() && warning != impl.ShadingWarning)
+    {
+      vtkWarningMacro("Shading: " << warning << ".");
+    }
+    impl.ShadingWarning = frame.Shading.Enabled ? warning : std::string();
+  }
   pt::CellPass& pass =
     this->Method == EXACT ? static_cast<pt::CellPass&>(impl.Exact) : impl.Classic;
   if (this->BlendMode != COMPOSITE_BLEND)

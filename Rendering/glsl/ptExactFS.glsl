@@ -24,6 +24,8 @@ uniform int tfCount;
 uniform float unitDistance;
 uniform int opacityModel;          // 0: tau = -ln(1 - a)/d, 1: tau = a/d
 uniform float maximumOpacity;
+// Shading (ptShadingFS.glsl): ShadingFactors, ShadingRay.
+//PT::Shading::Dec
 //PT::Output::Dec
 
 // -ln(1 - a), a in [0, 1): a series for small a, where 1 - a would lose a's digits.
@@ -210,6 +212,13 @@ void main()
     vA = vB;
     next += increasing ? 1 : -1;
   }
+#ifdef PT_SHADING
+  // Lit: the colour's affine map, constant on the segment (ptShading.h):
+  // C' = scale C + offset (1 - T).
+  vec3 shadeScale, shadeOffset;
+  ShadingFactors(CellTexel(vCell, 4).xyz, ShadingRay(), shadeScale, shadeOffset);
+  C = shadeScale * C + shadeOffset * (1.0 - T);
+#endif
   // The A-buffer sorts a pixel's segments by where they end: cells do not
   // overlap. The order check takes the depths of both ends.
   PT_OUTPUT(vec4(C, 1.0 - T), exitDepth, entryDepth, exitDepth);
