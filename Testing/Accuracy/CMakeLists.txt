@@ -64,6 +64,32 @@ foreach (case IN ITEMS
     TIMEOUT 600)
 endforeach ()
 
+# Shading (the volume property's Shade, VTK's GPU ray cast lighting from
+# each cell's gradient) against the reference, both methods (TestShading.py):
+# exact within 1/255 in float everywhere, classic printed; every pixel
+# finite, also with flat and nearly flat cells (builtin_degenerate). Lights:
+# one headlight (VTK's default lighting), one scene light, a scene and a
+# camera light, ParaView's light kit.
+foreach (case IN ITEMS
+    builtin:headlight builtin:one builtin:two builtin:lightkit
+    builtin_parallel:headlight builtin_parallel:two builtin_inside:one
+    builtin_degenerate:headlight builtin_degenerate:two opaque_sphere:one
+    spx:two fertility:headlight fertility:two)
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 scene)
+  list(GET parts 1 lights)
+  add_test(NAME Accuracy_shading_${scene}_${lights}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestShading.py"
+      --output-dir "${PT_TEST_OUTPUT_DIR}/Accuracy"
+      --data-dir "${PT_DATA_DIR}"
+      ${scene} ${lights})
+  set_tests_properties(Accuracy_shading_${scene}_${lights} PROPERTIES
+    ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
+    SKIP_RETURN_CODE 125
+    LABELS "accuracy"
+    TIMEOUT 600)
+endforeach ()
+
 # ptrender --method reference: the same scene through the reference, its
 # --raw (A = 1 - T) and PNG, --frames, and agreement with the exact method
 # (raw_float: the two --raw in float).
