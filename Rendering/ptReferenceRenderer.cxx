@@ -266,7 +266,7 @@ struct PreparedTet
   double Fixed[4]; // perspective: A_k for the eye; parallel: B_k for the view direction
   double SMin;
   double SMax;
-  double Gradient[3]; // of the scalar: sum of W_k M_k
+  double Gradient[3]; // of the scalar (TetraScalarGradient)
   int X0, X1, Y0, Y1; // pixel bounding box (inclusive); X0 > X1 when culled
   unsigned char Tie;  // bit k: inside when A_k = B_k = 0 exactly
 };
@@ -289,7 +289,16 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
   tet.SMin = std::min(std::min(s[0], s[1]), std::min(s[2], s[3]));
   tet.SMax = std::max(std::max(s[0], s[1]), std::max(s[2], s[3]));
   tet.Tie = 0;
-  tet.Gradient[0] = tet.Gradient[1] = tet.Gradient[2] = 0.0;
+  // The gradient from the scalars' differences (ptShading.h), so that a
+  // constant scalar gives exactly zero (no normal), not rounding noise.
+  {
+    double q[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      std::copy(p[k], p[k] + 3, q[k]);
+    }
+    TetraScalarGradient(q, s, tet.Gradient);
+  }
   for (int k = 0; k < 4; ++k)
   {
     int f[3];
@@ -329,10 +338,7 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
       tet.P[k][i] = a[i];
     }
     tet.W[k] = s[k] / std::fabs(g);
-    for (int i = 0; i < 3; ++i)
-    {
-      tet.Gradient[i] += tet.W[k] * tet.M[k][i];
-    }
+
     // Symbolic perturbation for a ray lying exactly in the plane: inside
     // for the tetrahedron whose inward normal is lexicographically
     // positive. The other tetrahedron of the face has the opposite normal.

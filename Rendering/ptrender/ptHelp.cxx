@@ -11,6 +11,7 @@ const char* const Usage =
   "usage: ptrender [--input FILE] [--scalar NAME] [--component K|magnitude] [--tf tf.json] "
   "[--camera camera.json] [--size W H] [--method NAME] [--sort ORDERING] "
   "[--blend composite|maximum|minimum|average] "
+  "[--shade [--ambient A] [--diffuse D] [--specular S] [--specular-power P] [--light X Y Z]...] "
   "[--integration exponential|linear] "
   "[--opacity-model vtk|linear-tau] [--output out.png] [--raw out.npy] [--frames N] "
   "[--interactive [RATE]] [--background-grid] [--save-tf FILE] [--save-camera FILE] [--help]";
@@ -80,6 +81,17 @@ optional. camera.json needs position, focal_point, view_up, and view_angle
                       normalized scalar averaged along the ray). Exact for both
                       methods and the reference, and unsorted (--sort does not
                       apply; --frames reports ordering_used "none").
+  --shade             shading (vtkVolumeProperty's Shade, ParaView's "Shade"):
+                      the emission lit from each cell's constant scalar gradient
+                      with the lights, as VTK's GPU ray cast mapper lights image
+                      data; exact for the exact method and the reference (the
+                      classic method lights each cell once). Composite only.
+  --ambient A, --diffuse D, --specular S, --specular-power P
+                      the property's lighting coefficients (defaults VTK's:
+                      0, 0.7, 0.2, 10; A, D, S in [0, 1], P in [0, 128]).
+  --light X Y Z       a directional scene light shining from (X, Y, Z) towards
+                      the origin (white, intensity 1); repeat for more. Without
+                      it, one headlight (VTK's default lighting).
   --method NAME       rendering method of vtkPTVolumeMapper (default classic,
                       the 1990 paper); known: @METHODS@. Or `reference`: the
                       exact CPU ray caster vtkPTReferenceRenderer instead of the

@@ -193,6 +193,7 @@ std::string MapperMethod::FramesLine(int frames) const
   line["method"] = vtkPTVolumeMapper::GetMethodName(mapper->GetMethod());
   line["ordering"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetOrdering());
   line["blend"] = vtkPTVolumeMapper::GetBlendModeName(mapper->GetBlendMode());
+  line["shade"] = this->Options.Shade;
   line["ordering_used"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetLastOrderingUsed());
   // Cells that could not change the image, from the last frame.
   line["cells_not_drawn"] = { { "transparent", mapper->GetNumberOfTransparentCells() },

@@ -18,9 +18,11 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <vector>
 
 namespace ptrender
@@ -209,6 +211,57 @@ Parser::Parser(Options& opt)
   };
   interactive.Lack = [](const Values&) {}; // never: the value is optional
   this->Add(this->App.add_option("--interactive")->expected(0, 1), interactive);
+  // Shading: --shade, its coefficients, --light X Y Z.
+  this->Flag("--shade", [&] { opt.Shade = true; });
+  auto coefficient = [this](const char* name, double lo, double hi, double& out) {
+    this->Value(name, "a number", [name, lo, hi, &out](const std::string& v) {
+      char* end = nullptr;
+      errno = 0;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || errno != 0 || *end != '\0' || !(x >= lo && x <= hi))
+      {
+        std::ostringstream text;
+        text << name << " needs a number in [" << lo << ", " << hi << "], got '" << v << "'";
+        ValueError(text.str());
+      }
+      out = x;
+    });
+  };
+  // vtkVolumeProperty's ranges.
+  coefficient("--ambient", 0.0, 1.0, opt.Ambient);
+  coefficient("--diffuse", 0.0, 1.0, opt.Diffuse);
+  coefficient("--specular", 0.0, 1.0, opt.Specular);
+  coefficient("--specular-power", 0.0, 128.0, opt.SpecularPower);
+  auto badLight = [](const Values& got) {
+    std::string text;
+    for (const std::string& v : got)
+    {
+      text += (text.empty() ? "" : " ") + v;
+    }
+    ValueError("--light needs three finite numbers X Y Z, not all 0, got '" + text + "'");
+  };
+  Rule light;
+  light.Count = 3;
+  light.Use = [&opt, badLight](const Values& v) {
+    double xyz[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      char* end = nullptr;
+      errno = 0;
+      xyz[k] = std::strtod(v[k].c_str(), &end);
+      if (v[k].empty() || errno != 0 || *end != '\0' || !std::isfinite(xyz[k]))
+      {
+        badLight(v);
+      }
+    }
+    if (xyz[0] == 0.0 && xyz[1] == 0.0 && xyz[2] == 0.0)
+    {
+      badLight(v);
+    }
+    opt.Lights.insert(opt.Lights.end(), xyz, xyz + 3);
+  };
+  light.Lack = badLight;
+  this->Add(this->App.add_option("--light")->type_size(3), light);
   this->Flag("--background-grid", [&] { opt.BackgroundGrid = true; });
   this->Value("--save-tf", "a file name", [&](const std::string& v) { opt.SaveTF = v; });
   this->Value("--save-camera", "a file name", [&](const std::string& v) { opt.SaveCamera = v; });

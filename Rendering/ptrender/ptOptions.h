@@ -15,6 +15,7 @@
 #include "vtkPTVolumeMapper.h" // For the method, ordering and integration enums
 
 #include <string>
+#include <vector>
 
 namespace ptrender
 {
@@ -42,6 +43,15 @@ struct Options
   int Frames = 0;
   /// --interactive: the frame rate the --frames orbit asks for (frames per second); 0: still frames only
   double Interactive = 0.0;
+  /// --shade: the volume property's Shade, with its coefficients (VTK's defaults)
+  bool Shade = false;
+  double Ambient = 0.0;
+  double Diffuse = 0.7;
+  double Specular = 0.2;
+  double SpecularPower = 10.0;
+  /// --light X Y Z (repeatable): directional scene lights shining from (X, Y, Z) towards
+  /// the origin, 3 numbers each; none: the renderer's headlight
+  std::vector<double> Lights;
   bool BackgroundGrid = false;
   std::string SaveTF;
   std::string SaveCamera;

@@ -20,6 +20,7 @@
 #include "vtkPTReferenceRenderer.h"
 #include "vtkPTVolumeMapper.h"
 #include "vtkPointData.h"
+#include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 
 // clang-format off
@@ -118,6 +119,8 @@ bool ReferenceMethod::RenderFirstFrame()
   reference->SetOpacityModel(this->View.Mapper->GetOpacityModel());
   reference->SetBlendMode(this->View.Mapper->GetBlendMode());
   reference->SetCamera(this->View.Camera);
+  reference->SetLights(this->View.Renderer->GetLights());
+  reference->SetTwoSidedLighting(this->View.Renderer->GetTwoSidedLighting());
   reference->SetSize(this->Options.Size[0], this->Options.Size[1]);
   const double* background = this->View.TF.Background.data();
   reference->SetBackground(background[0], background[1], background[2]);
@@ -179,6 +182,7 @@ std::string ReferenceMethod::FramesLine(int frames) const
     { "total", Median(this->Total) } };
   line["method"] = "reference";
   line["blend"] = vtkPTVolumeMapper::GetBlendModeName(this->View.Mapper->GetBlendMode());
+  line["shade"] = this->Options.Shade;
   line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
 }

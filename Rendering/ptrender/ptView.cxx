@@ -10,6 +10,7 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkPTBuiltInScene.h"
 #include "vtkPTTetrahedralize.h"
 #include "vtkPTVolumeMapper.h"
@@ -151,6 +152,31 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
   this->Volume->SetProperty(this->Property);
 
   this->Renderer->AddVolume(this->Volume);
+  if (opt.Shade)
+  {
+    this->Property->ShadeOn();
+    this->Property->SetAmbient(opt.Ambient);
+    this->Property->SetDiffuse(opt.Diffuse);
+    this->Property->SetSpecular(opt.Specular);
+    this->Property->SetSpecularPower(opt.SpecularPower);
+  }
+  // The lights, in the renderer before any frame so that the reference sees
+  // them too: the --light scene lights, or the headlight a vtkRenderer would
+  // create for itself.
+  for (std::size_t i = 0; i + 2 < opt.Lights.size(); i += 3)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(opt.Lights[i], opt.Lights[i + 1], opt.Lights[i + 2]);
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+    this->Renderer->AddLight(light);
+  }
+  if (opt.Lights.empty())
+  {
+    vtkNew<vtkLight> headlight;
+    headlight->SetLightTypeToHeadlight();
+    this->Renderer->AddLight(headlight);
+  }
   diagnostics.Observe(this->Window);
   this->Window->SetOffScreenRendering(1);
   this->Window->SetMultiSamples(0);

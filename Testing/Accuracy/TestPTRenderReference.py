@@ -189,6 +189,40 @@ def case_blend(c):
           "--blend additive: status %d, %r" % (proc.returncode, proc.stderr))
 
 
+def case_shade(c):
+    """--shade with its coefficients and --light reaches the mapper (both methods) and the
+    reference alike: the exact method's --raw within RAW_FLOAT_MAX_ERROR of the reference's,
+    the classic method's printed, each lit image not the unlit one; --frames reports it; bad
+    values are refused."""
+    unlit = c.render("reference")[1].astype(np.float64)
+    for lights in ((), ("--light", 1, 1, 1), ("--light", 1, 1, 1, "--light", -1, 0.5, 2)):
+        args = ("--shade", "--ambient", 0.2, "--diffuse", 0.6, "--specular", 0.5,
+                "--specular-power", 20) + lights
+        _, ref_raw, _ = c.render("reference", *args)
+        ref_raw = ref_raw.astype(np.float64)
+        check(np.all(np.isfinite(ref_raw)), "--shade %r: non-finite reference" % (lights,))
+        check(np.abs(ref_raw - unlit).max() > 0.05,
+              "--shade %r: the reference's image is the unlit one" % (lights,))
+        for method in ("exact", "classic"):
+            _, raw, _ = c.render(method, *args)
+            d = np.abs(raw.astype(np.float64) - ref_raw)
+            print("--shade %r: largest |%s - reference| RGB %.3e, A %.3e"
+                  % (lights, method, d[..., :3].max(), d[..., 3].max()))
+            check(np.all(np.isfinite(raw)), "--shade, %s: non-finite pixels" % method)
+            if method == "exact":
+                check(d.max() < RAW_FLOAT_MAX_ERROR, "--shade %r, exact: differs by %.3e >= %.1e"
+                      % (lights, d.max(), RAW_FLOAT_MAX_ERROR))
+    proc = c.run("--method", "exact", "--shade", "--frames", 1, "--size", 64, 48,
+                 "--output", c.path("shade_frames.png"))
+    doc = json.loads(proc.stdout.strip().splitlines()[-1])
+    check(doc["shade"] is True, "--shade --frames: %r" % doc)
+    for bad in (("--ambient", 2), ("--specular-power", -1), ("--light", 0, 0, 0),
+                ("--light", 1, "x", 2)):
+        proc = c.run("--shade", *bad)
+        check(proc.returncode == 2 and bad[0] in proc.stderr,
+              "%r: status %d, %r" % (bad, proc.returncode, proc.stderr))
+
+
 def case_frames(c):
     """--frames re-renders while orbiting; one JSON line on stdout."""
     proc = c.run("--method", "reference", "--frames", 2, "--size", 64, 48, "--output",
