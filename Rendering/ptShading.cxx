@@ -223,16 +223,15 @@ ShadingModel MakeShading(vtkVolumeProperty* property, vtkLightCollection* lights
 {
   warning.clear();
   ShadingModel model;
-  if (!property || !property->GetShade(0))
-  {
-    return model;
-  }
-  model.Enabled = true;
   model.TwoSided = twoSided;
-  model.Ambient = property->GetAmbient(0);
-  model.Diffuse = property->GetDiffuse(0);
-  model.Specular = property->GetSpecular(0);
-  model.SpecularPower = property->GetSpecularPower(0);
+  if (property)
+  {
+    model.Enabled = property->GetShade(0) != 0;
+    model.Ambient = property->GetAmbient(0);
+    model.Diffuse = property->GetDiffuse(0);
+    model.Specular = property->GetSpecular(0);
+    model.SpecularPower = property->GetSpecularPower(0);
+  }
   if (!lights)
   {
     // vtkRenderer::CreateLight: a white headlight of intensity 1.

@@ -125,7 +125,9 @@ VTKPTRENDERING_EXPORT bool TetraScalarGradient(
  * switched-on light: no emission). Headlights follow `camera` (position and
  * focal point), camera lights go through its camera light transform, scene
  * lights are taken as they are (their own TransformMatrix applied), as
- * vtkRenderer places them before drawing. `warning` is set (else cleared)
+ * vtkRenderer places them before drawing. The lights are filled in even
+ * when the property's Shade is off (Enabled false), so that a caller may
+ * switch shading on with coefficients of its own. `warning` is set (else cleared)
  * for what is lit differently from VTK: positional lights, lights beyond
  * MaxShadingLights (left out).
  */

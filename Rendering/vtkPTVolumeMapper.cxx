@@ -288,6 +288,15 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     std::string warning;
     frame.Shading = pt::MakeShading(vol->GetProperty(), ren->GetLights(), frame.Camera,
       ren->GetTwoSidedLighting() != 0, warning);
+    if (this->Shade >= 0)
+    {
+      // The mapper's override (SetShade): ParaView's panel.
+      frame.Shading.Enabled = this->Shade == 1;
+      frame.Shading.Ambient = this->ShadeAmbient;
+      frame.Shading.Diffuse = this->ShadeDiffuse;
+      frame.Shading.Specular = this->ShadeSpecular;
+      frame.Shading.SpecularPower = this->ShadeSpecularPower;
+    }
     frame.Shading.Enabled = frame.Shading.Enabled && this->BlendMode == COMPOSITE_BLEND;
     if (frame.Shading.Enabled && !warning.empty() && warning != impl.ShadingWarning)
     {
@@ -1087,6 +1096,10 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << (GetBlendModeName(this->BlendMode) ? GetBlendModeName(this->BlendMode) : "unsupported")
      << " (" << this->BlendMode << "), AverageIPScalarRange: " << this->AverageIPScalarRange[0]
      << " " << this->AverageIPScalarRange[1] << "\n";
+  os << indent << "Shade: " << this->Shade << " (-1: the volume property's), ShadeAmbient: "
+     << this->ShadeAmbient << ", ShadeDiffuse: " << this->ShadeDiffuse
+     << ", ShadeSpecular: " << this->ShadeSpecular
+     << ", ShadeSpecularPower: " << this->ShadeSpecularPower << "\n";
   os << indent << "Ordering: " << GetOrderingName(this->Ordering) << " (last frame "
      << GetOrderingName(this->LastOrderingUsed) << ", " << this->LastNumberOfCellsInCycles
      << " cells in cycles)\n";

@@ -34,6 +34,12 @@
  * ray instead, exactly and with no visibility order, whatever the Method
  * (see SetBlendMode).
  *
+ * Shading (the volume property's Shade, Ambient, Diffuse, Specular,
+ * SpecularPower; composite only): the emission is lit with the renderer's
+ * lights from each cell's constant scalar gradient, in the lighting model of
+ * VTK's GPU ray cast mapper for images (ptShading.h): exactly with EXACT,
+ * once per cell with CLASSIC. See SetShade for ParaView.
+ *
  * Input: a vtkUnstructuredGrid (or any vtkDataSet) with point scalars.
  * Cells that are not tetrahedra are split by vtkPTTetrahedralize, once per
  * input change. Cell scalars are refused with an error that says how to
@@ -143,6 +149,31 @@ public:
   /// Scalars AVERAGE_INTENSITY_BLEND averages (default: all, as vtkVolumeMapper's).
   vtkSetVector2Macro(AverageIPScalarRange, double);
   vtkGetVector2Macro(AverageIPScalarRange, double);
+
+  ///@{
+  /**
+   * Shading override. -1 (default): the volume property's Shade and its
+   * Ambient, Diffuse, Specular and SpecularPower (component 0), as VTK's
+   * mappers read them. 0: no shading. 1: shading with ShadeAmbient,
+   * ShadeDiffuse, ShadeSpecular and ShadeSpecularPower (defaults VTK's:
+   * 0, 0.7, 0.2, 10). For ParaView: its unstructured Volume representation
+   * (5.11) has no Shade of its own (its image one has) and gives its
+   * Ambient, Diffuse, Specular to the surface's property only, so the
+   * plugin's panel sets these ("Shade", "Volume Ambient", ...). The lights
+   * are the renderer's either way (headlights, camera and scene lights;
+   * positional ones lit as directional, with a warning).
+   */
+  vtkSetClampMacro(Shade, int, -1, 1);
+  vtkGetMacro(Shade, int);
+  vtkSetClampMacro(ShadeAmbient, double, 0.0, 1.0);
+  vtkGetMacro(ShadeAmbient, double);
+  vtkSetClampMacro(ShadeDiffuse, double, 0.0, 1.0);
+  vtkGetMacro(ShadeDiffuse, double);
+  vtkSetClampMacro(ShadeSpecular, double, 0.0, 1.0);
+  vtkGetMacro(ShadeSpecular, double);
+  vtkSetClampMacro(ShadeSpecularPower, double, 0.0, 128.0);
+  vtkGetMacro(ShadeSpecularPower, double);
+  ///@}
 
   /**
    * Section 2.5: opacity at the thick vertex from its thickness l and the
@@ -456,6 +487,11 @@ protected:
   int LastOrderingUsed = ORDERING_MPVO;
   vtkIdType LastNumberOfCellsInCycles = 0;
   double AverageIPScalarRange[2] = { VTK_FLOAT_MIN, VTK_FLOAT_MAX };
+  int Shade = -1; // -1: the volume property's (SetShade)
+  double ShadeAmbient = 0.0;
+  double ShadeDiffuse = 0.7;
+  double ShadeSpecular = 0.2;
+  double ShadeSpecularPower = 10.0;
   int ABufferMemoryBudget = 512;
   vtkIdType LastABufferFragments = 0;
   bool LastFrameFellBack = false;

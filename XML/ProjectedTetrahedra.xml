@@ -400,6 +400,71 @@
           image; above 1 after an interactive render).
         </Documentation>
       </DoubleVectorProperty>
+
+      <!-- Shading (vtkPTVolumeMapper::SetShade): ParaView 5.11's
+           unstructured and structured Volume representations have no Shade
+           of their own, and their Ambient, Diffuse, Specular and Specular
+           Power go to the surface's vtkProperty only, so these are new
+           there (the names are not the representation's). -->
+      <IntVectorProperty name="Shade"
+                         label="Shade"
+                         command="SetShade"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Light the emission with the view's lights (its light kit, or the
+          light it has) from each cell's constant scalar gradient, as
+          ParaView's image Volume representation does with Shade on (VTK's
+          GPU ray cast lighting model). Exact with the Exact method, once
+          per cell with Classic. Composite blend mode only. Python:
+          display.Shade = 1.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ShadeAmbient"
+                            label="Shade Ambient"
+                            command="SetShadeAmbient"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>vtkVolumeProperty's Ambient for Shade.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ShadeDiffuse"
+                            label="Shade Diffuse"
+                            command="SetShadeDiffuse"
+                            number_of_elements="1"
+                            default_values="0.7">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>vtkVolumeProperty's Diffuse for Shade.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ShadeSpecular"
+                            label="Shade Specular"
+                            command="SetShadeSpecular"
+                            number_of_elements="1"
+                            default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>vtkVolumeProperty's Specular for Shade.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ShadeSpecularPower"
+                            label="Shade Specular Power"
+                            command="SetShadeSpecularPower"
+                            number_of_elements="1"
+                            default_values="10.0">
+        <DoubleRangeDomain name="range" min="0" max="128" />
+        <Documentation>vtkVolumeProperty's Specular Power for Shade.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
     </Proxy>
 
     <!-- Server side of the mode's registration: see the comment at the top
@@ -522,6 +587,28 @@
                 </PropertyWidgetDecorator>
               </Hints>
             </PropertyGroup>
+            <!-- Shading: a group of its own after ParaView's. -->
+            <PropertyGroup label="Volume Lighting">
+              <Property name="Shade" />
+              <Property name="ShadeAmbient" />
+              <Property name="ShadeDiffuse" />
+              <Property name="ShadeSpecular" />
+              <Property name="ShadeSpecularPower" />
+              <Hints>
+                <PropertyWidgetDecorator type="CompositeDecorator">
+                  <Expression type="and">
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="Representation"
+                                             value="Volume" />
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="SelectMapper"
+                                             value="Projected Tetrahedra (Shirley-Tuchman)" />
+                  </Expression>
+                </PropertyWidgetDecorator>
+              </Hints>
+            </PropertyGroup>
           </ExposedProperties>
         </SubProxy>
         <SubProxy>
@@ -578,6 +665,28 @@
               <Property name="LastDrawTime" />
               <Property name="LastRenderTime" />
               <Property name="LastImageSampleDistance" />
+              <Hints>
+                <PropertyWidgetDecorator type="CompositeDecorator">
+                  <Expression type="and">
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="Representation"
+                                             value="Volume" />
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="SelectMapper"
+                                             value="Projected Tetrahedra (Shirley-Tuchman)" />
+                  </Expression>
+                </PropertyWidgetDecorator>
+              </Hints>
+            </PropertyGroup>
+            <!-- Shading: a group of its own after ParaView's. -->
+            <PropertyGroup label="Volume Lighting">
+              <Property name="Shade" />
+              <Property name="ShadeAmbient" />
+              <Property name="ShadeDiffuse" />
+              <Property name="ShadeSpecular" />
+              <Property name="ShadeSpecularPower" />
               <Hints>
                 <PropertyWidgetDecorator type="CompositeDecorator">
                   <Expression type="and">

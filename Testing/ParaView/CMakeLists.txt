@@ -119,6 +119,20 @@ set_tests_properties(ParaViewPTBlendMode PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
   TIMEOUT 300)
 
+# ParaViewPTShade: the plugin's Shade (and its coefficients) reaches the
+# mapper, changes the image, and gives what the Python API (a
+# vtkVolumeProperty with Shade on) gives with the view's lights, both
+# methods, and the exact method the reference's image, within 1/255.
+add_test(NAME ParaViewPTShade
+  COMMAND "${pt_pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPTShade.py"
+    --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+    -T "${PT_TEST_OUTPUT_DIR}")
+set_tests_properties(ParaViewPTShade PROPERTIES
+  LABELS "paraview;rendering"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
+  FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
+  TIMEOUT 300)
+
 # ParaViewPTClientServer: a pvserver started by the test on a free localhost
 # port and a pvpython client, for the plugin loaded on both sides (renders
 # with our mode), on the server only and on the client only (no crash, the
