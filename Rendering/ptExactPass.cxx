@@ -315,8 +315,13 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
       ptCellRayFS);
   // Shading: the exact method's own shader only (the intensity modes are not lit, as in VTK).
   const bool shaded = !this->FragmentShader && frame.Shading.Enabled;
+  // The lighting path and the number of lights are compiled in (llvmpipe
+  // runs every branch of every fragment): one program per light count.
   vtkShaderProgram::Substitute(fragment, "//PT::Shading::Dec",
-    shaded ? std::string("#define PT_SHADING 1\n") + ptShadingFS : std::string("\n"));
+    shaded ? "#define PT_SHADING 1\n#define PT_SHADING_DEFAULT " +
+        std::to_string(frame.Shading.DefaultLighting ? 1 : 0) + "\n#define PT_SHADING_LIGHTS " +
+        std::to_string(frame.Shading.NumberOfLights) + "\n" + ptShadingFS
+           : std::string("\n"));
   vtkShaderProgram* program =
     ABuffer::ReadyProgram(renWin, ptExactVS, fragment.c_str(), abuffer != nullptr);
   if (!program)
@@ -695,13 +700,11 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
 // the same).
 void ExactPass::SetShadingUniforms(vtkShaderProgram* program, const ShadingModel& shading)
 {
-  program->SetUniformi("shadingDefault", shading.DefaultLighting ? 1 : 0);
   program->SetUniformi("shadingTwoSided", shading.TwoSided ? 1 : 0);
   const float coefficients[4] = { static_cast<float>(shading.Ambient),
     static_cast<float>(shading.Diffuse), static_cast<float>(shading.Specular),
     static_cast<float>(shading.SpecularPower) };
   program->SetUniform4f("shadingCoefficients", coefficients);
-  program->SetUniformi("shadingLightCount", shading.NumberOfLights);
   float direction[MaxShadingLights][3], ambient[MaxShadingLights][3],
     diffuse[MaxShadingLights][3], specular[MaxShadingLights][3];
   for (int i = 0; i < MaxShadingLights; ++i)

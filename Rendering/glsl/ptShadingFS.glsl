@@ -2,14 +2,14 @@
 // model, line for line as pt::ShadingModel::Factors (ptShading.cxx; the
 // model and why it is exact: ptShading.h). ExactPass::Begin substitutes it
 // for //PT::Shading::Dec, after the cell ray's declarations, and defines
-// PT_SHADING when the frame is shaded. The lit emission of a cell whose
+// PT_SHADING when the frame is shaded, with PT_SHADING_DEFAULT (1: VTK's
+// default lighting) and PT_SHADING_LIGHTS (the number of lights), so that
+// only the path in use is compiled. The lit emission of a cell whose
 // scalar gradient is `gradient`, seen along the unit pixel ray `ray`, is
 // scale * c + offset.
 #define PT_MAX_LIGHTS 8
-uniform int shadingDefault;          // 1: VTK's default lighting (one headlight along the ray)
 uniform int shadingTwoSided;
 uniform vec4 shadingCoefficients;    // ambient, diffuse, specular, specular power
-uniform int shadingLightCount;
 uniform vec3 shadingLightDirection[PT_MAX_LIGHTS]; // where each light travels, unit, world
 uniform vec3 shadingLightAmbient[PT_MAX_LIGHTS];   // colours times intensity
 uniform vec3 shadingLightDiffuse[PT_MAX_LIGHTS];
@@ -43,7 +43,7 @@ void ShadingFactors(vec3 gradient, vec3 ray, out vec3 scale, out vec3 offset)
   vec3 normal = UnitNormal(gradient);
   scale = vec3(1.0);
   offset = vec3(0.0);
-  if (shadingDefault != 0)
+#if PT_SHADING_DEFAULT
   {
     vec3 ldir = -ray;
     vec3 vdir = ldir;
@@ -61,12 +61,12 @@ void ShadingFactors(vec3 gradient, vec3 ray, out vec3 scale, out vec3 offset)
       scale += nDotL * kd * shadingLightDiffuse[0];
       offset = SpecularPow(vDotR, p) * ks * shadingLightSpecular[0];
     }
-    return;
   }
+#else
   vec3 ambient = vec3(0.0);
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
-  for (int i = 0; i < shadingLightCount; ++i)
+  for (int i = 0; i < PT_SHADING_LIGHTS; ++i)
   {
     vec3 vertLightDirection = shadingLightDirection[i];
     float nDotL = dot(normal, vertLightDirection);
@@ -88,6 +88,7 @@ void ShadingFactors(vec3 gradient, vec3 ray, out vec3 scale, out vec3 offset)
   }
   scale = kd * diffuse;
   offset = ka * ambient + ks * specular;
+#endif
 }
 
 // The pixel's ray, unit, as CellSegment (ptCellRayFS.glsl) makes it.

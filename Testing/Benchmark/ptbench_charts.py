@@ -15,6 +15,7 @@ STYLE = {  # colour, marker
     "vtk-pt": ("#d62728", "^"), "vtk-zsweep": ("#ff7f0e", "v"),
     "vtk-bunyk": ("#9467bd", "D"), "vtk-bunyk-linear": ("#c5b0d5", "D"),
     "vtk-resample128": ("#7f7f7f", "P"),
+    "classic-shaded": ("#1f77b4", "*"), "exact-shaded": ("#2ca02c", "*"),
 }
 
 

@@ -11,7 +11,7 @@ import tempfile
 import time
 
 from ptbench_common import HERE, human, log, percentile
-from ptbench_methods import METHODS, MIN_ORBIT_FRAMES, compared_model
+from ptbench_methods import METHODS, MIN_ORBIT_FRAMES, compared_model, runs_on
 from ptbench_scenes import reference_image
 
 
@@ -255,7 +255,8 @@ def summarize_view(scene, view, method, cfg, info, status, load, refs):
     row["rmse"], row["psnr_db"], row["max_err"], row["bad_px"] = image_errors(img, ref)
     row["image"] = info["image"]
     if info.get("image_vtk_model"):
-        r2 = image_errors(np.load(info["image_vtk_model"]), refs["vtk"])
+        r2 = image_errors(np.load(info["image_vtk_model"]),
+                          refs[row["model"].replace("linear-tau", "vtk")])
         row["rmse_vtk_model"], row["psnr_vtk_model_db"], row["max_err_vtk_model"] = r2[:3]
     for k in ("first_ordering_used", "mesh_is_convex", "cells_in_cycles"):
         if k in info:
@@ -535,7 +536,11 @@ def measure_scenes(scenes, cfg, mode, tiny, run):
             continue
         methods = cfg["scaling_methods"] if s["name"].startswith("star-") and not tiny \
             else cfg["methods"]
-        refs = scene_references(s, cfg["size"], run["cache"])
+        methods = [m for m in methods if runs_on(m, s["name"])]
+        shaded = any(METHODS[m].get("shade") for m in methods)
+        refs = scene_references(s, cfg["size"], run["cache"],
+                                models=("linear-tau", "vtk")
+                                + (("linear-tau+shade", "vtk+shade") if shaded else ()))
         log("%s: %d tetrahedra, views %s" % (s["name"], s["tets"], ", ".join(views)))
         by_key = {}
         for v in views:

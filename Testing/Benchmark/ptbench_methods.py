@@ -24,6 +24,13 @@ METHODS = {
                           label="exact, A-buffer"),
     "exact-auto": dict(family="ours", method="exact", order="auto",
                        label="exact, automatic ordering (the default)"),
+    # Shading (vtkPTVolumeMapper::SetShade, SHADING's coefficients, the window's headlight):
+    # its cost against the plain volume's, on the built-in scene only (scenes), compared with
+    # the reference shaded the same way (compared_model's "+shade").
+    "classic-shaded": dict(family="ours", method="classic", order="auto", shade=True,
+                           scenes=("builtin",), label="classic, shaded (headlight)"),
+    "exact-shaded": dict(family="ours", method="exact", order="auto", shade=True,
+                         scenes=("builtin",), label="exact, shaded (headlight)"),
     "vtk-pt": dict(family="vtk", label="vtkOpenGLProjectedTetrahedraMapper"),
     "vtk-zsweep": dict(family="vtk", label="vtkUnstructuredGridVolumeZSweepMapper"),
     "vtk-bunyk": dict(family="vtk", label="vtkUnstructuredGridVolumeRayCastMapper (default integrator)"),
@@ -36,7 +43,17 @@ METHODS = {
 # VTK's unstructured mappers compute the linear-tau model (README.md, "the exact image");
 # the image-data ray caster behind vtkSmartVolumeMapper computes VTK's model.
 def compared_model(method):
-    return "vtk" if method == "vtk-resample128" else "linear-tau"
+    model = "vtk" if method == "vtk-resample128" else "linear-tau"
+    return model + ("+shade" if METHODS[method].get("shade") else "")
+
+
+# The shaded methods' lighting (vtkVolumeProperty's Ambient, Diffuse, Specular, SpecularPower).
+SHADING = dict(ambient=0.2, diffuse=0.7, specular=0.3, specular_power=20.0)
+
+
+def runs_on(method, scene_name):
+    """Whether the method is measured on the scene (the shaded ones on one scene only)."""
+    return scene_name in METHODS[method].get("scenes", (scene_name,))
 
 
 # Every orbit has at least this many frames (fewer only where fewer are asked
@@ -155,6 +172,12 @@ def make_mapper(method, mesh, info):
             mapper.OrderIndependentOn()
         else:
             mapper.SetVisibilitySort(pt.vtkPTCellCentroidSort())
+        if m.get("shade"):
+            mapper.SetShade(1)
+            mapper.SetShadeAmbient(SHADING["ambient"])
+            mapper.SetShadeDiffuse(SHADING["diffuse"])
+            mapper.SetShadeSpecular(SHADING["specular"])
+            mapper.SetShadeSpecularPower(SHADING["specular_power"])
         mapper.SetInputData(mesh)
         return mapper
     if method == "vtk-pt":

@@ -440,8 +440,17 @@ def reference_image(scene, view, model, size, cache):
     mesh = read_vtu(scene["mesh_path"])
     ref = pt.vtkPTReferenceRenderer()
     ref.SetInputData(mesh)
-    ref.SetVolumeProperty(property_from_tf(v["tf"]))
-    ref.SetOpacityModel(1 if model == "linear-tau" else 0)
+    prop = property_from_tf(v["tf"])
+    if model.endswith("+shade"):
+        # The shaded methods' lighting, the headlight their window creates (SetLights: none).
+        from ptbench_methods import SHADING
+        prop.ShadeOn()
+        prop.SetAmbient(SHADING["ambient"])
+        prop.SetDiffuse(SHADING["diffuse"])
+        prop.SetSpecular(SHADING["specular"])
+        prop.SetSpecularPower(SHADING["specular_power"])
+    ref.SetVolumeProperty(prop)
+    ref.SetOpacityModel(1 if model.startswith("linear-tau") else 0)
     camera = camera_from_dict(v["camera"])
     ref.SetCamera(camera)
     ref.SetSize(size, size)
