@@ -26,6 +26,7 @@
 #include "ptCellRayFS.h"
 #include "ptExactFS.h"
 #include "ptExactVS.h"
+#include "ptShadingFS.h"
 
 #include <algorithm>
 #include <atomic>
@@ -315,6 +316,15 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec",
     "#define PT_CELL_CHUNKS " + std::to_string(std::max(1, this->NumberOfChunks)) + "\n" +
       (this->LinearTau ? "#define PT_LINEAR_TAU 1\n" : "") + ptCellRayFS);
+  // Shading: the exact method's own shader only (the intensity modes are not lit, as in VTK).
+  const bool shaded = !this->FragmentShader && frame.Shading.Enabled;
+  // The lighting path and the number of lights are compiled in (llvmpipe
+  // runs every branch of every fragment): one program per light count.
+  vtkShaderProgram::Substitute(fragment, "//PT::Shading::Dec",
+    shaded ? "#define PT_SHADING 1\n#define PT_SHADING_DEFAULT " +
+        std::to_string(frame.Shading.DefaultLighting ? 1 : 0) + "\n#define PT_SHADING_LIGHTS " +
+        std::to_string(frame.Shading.NumberOfLights) + "\n" + ptShadingFS
+           : std::string("\n"));
   vtkShaderProgram* program =
     ABuffer::ReadyProgram(renWin, ptExactVS, fragment.c_str(), abuffer != nullptr);
   if (!program)
@@ -331,6 +341,10 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   program->SetUniformf("unitDistance",
     static_cast<float>(std::min(std::max(mesh.Transfer.GetUnitDistance(), 1e-30), 1e30)));
   program->SetUniformf("maximumOpacity", static_cast<float>(TransferFunction::MaximumOpacity));
+  if (shaded)
+  {
+    this->SetShadingUniforms(program, frame.Shading);
+  }
 
   // Every sampler bound: those of absent chunks to the first one's unit
   // (never read; two samplers of different types on one unit would be an
@@ -710,6 +724,35 @@ void ExactPass::SetCameraUniforms(vtkShaderProgram* program, const FrameState& f
   const float viewport[4] = { 0.0f, 0.0f, static_cast<float>(frame.Size[0]),
     static_cast<float>(frame.Size[1]) };
   program->SetUniform4f("viewport", viewport);
+}
+
+// The lighting model's uniforms (glsl/ptShadingFS.glsl), world coordinates
+// (the shader's are the world's shifted to the mesh centre: directions are
+// the same).
+void ExactPass::SetShadingUniforms(vtkShaderProgram* program, const ShadingModel& shading)
+{
+  program->SetUniformi("shadingTwoSided", shading.TwoSided ? 1 : 0);
+  const float coefficients[4] = { static_cast<float>(shading.Ambient),
+    static_cast<float>(shading.Diffuse), static_cast<float>(shading.Specular),
+    static_cast<float>(shading.SpecularPower) };
+  program->SetUniform4f("shadingCoefficients", coefficients);
+  float direction[MaxShadingLights][3], ambient[MaxShadingLights][3],
+    diffuse[MaxShadingLights][3], specular[MaxShadingLights][3];
+  for (int i = 0; i < MaxShadingLights; ++i)
+  {
+    const ShadingLight& light = shading.Lights[i];
+    for (int k = 0; k < 3; ++k)
+    {
+      direction[i][k] = static_cast<float>(light.Direction[k]);
+      ambient[i][k] = static_cast<float>(light.Ambient[k]);
+      diffuse[i][k] = static_cast<float>(light.Diffuse[k]);
+      specular[i][k] = static_cast<float>(light.Specular[k]);
+    }
+  }
+  program->SetUniform3fv("shadingLightDirection", MaxShadingLights, direction);
+  program->SetUniform3fv("shadingLightAmbient", MaxShadingLights, ambient);
+  program->SetUniform3fv("shadingLightDiffuse", MaxShadingLights, diffuse);
+  program->SetUniform3fv("shadingLightSpecular", MaxShadingLights, specular);
 }
 
 bool ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*, vtkObject* owner)

@@ -16,6 +16,7 @@
 #define ptExactPass_h
 
 #include "ptCellPass.h"
+#include "ptShading.h"
 
 #include "vtkNew.h"
 
@@ -64,6 +65,7 @@ private:
   bool UploadTransferFunction(
     vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner);
   void SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame);
+  void SetShadingUniforms(vtkShaderProgram* program, const ShadingModel& shading);
 
   bool LinearTau = false;
   const char* FragmentShader = nullptr;
