@@ -287,6 +287,21 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
   }
   tet.SMin = std::min(std::min(s[0], s[1]), std::min(s[2], s[3]));
   tet.SMax = std::max(std::max(s[0], s[1]), std::max(s[2], s[3]));
+  // The cell's size, its longest edge component: a vertex within a few
+  // rounding steps of it from its opposite face is flat (below), since the
+  // rounding then decides which way the face looks, and a face looking the
+  // wrong way leaves the cell unbounded along the ray.
+  double size = 0.0;
+  for (int k = 1; k < 4; ++k)
+  {
+    for (int j = 0; j < k; ++j)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        size = std::max(size, std::fabs(p[k][i] - p[j][i]));
+      }
+    }
+  }
   tet.Tie = 0;
   for (int k = 0; k < 4; ++k)
   {
@@ -316,9 +331,10 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
     vtkMath::Cross(ab, ac, n);
     const double ak[3] = { p[k][0] - a[0], p[k][1] - a[1], p[k][2] - a[2] };
     const double g = vtkMath::Dot(n, ak);
-    if (!(g != 0.0) || !std::isfinite(g))
+    if (!(std::fabs(g) > 64.0 * std::numeric_limits<double>::epsilon() * size * vtkMath::Norm(n)) ||
+      !std::isfinite(g))
     {
-      return false; // degenerate: no volume
+      return false; // degenerate: no volume (vertex k within 64 rounding steps of face k)
     }
     const double sign = g > 0.0 ? 1.0 : -1.0;
     for (int i = 0; i < 3; ++i)
