@@ -463,6 +463,12 @@ void ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
           std::copy(g.Gradient, g.Gradient + 4, out + 16);
           std::copy(centroid, centroid + 3, out + 20);
         }
+        else
+        {
+          // Flat: a plane no ray is inside (0 x + 1 > 0), or the zero
+          // planes would hold every ray from the near plane to the far one.
+          cellData[24 * static_cast<std::size_t>(c - chunkStart) + 3] = 1.0f;
+        }
       }
     });
     const int chunk = this->NumberOfChunks++;

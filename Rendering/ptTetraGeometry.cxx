@@ -1,9 +1,16 @@
 #include "ptTetraGeometry.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace pt
 {
+namespace
+{
+/// Heights below this many float steps of the cell's size are flat.
+constexpr double FlatTolerance = 8.0 * FLT_EPSILON;
+} // namespace
 
 bool ComputeTetraGeometry(const double p[4][3], const double s[4], TetraGeometry& out)
 {
@@ -22,6 +29,24 @@ bool ComputeTetraGeometry(const double p[4][3], const double s[4], TetraGeometry
   if (det == 0.0 || !std::isfinite(det))
   {
     return false;
+  }
+
+  // The cell's size: its vertices' largest coordinate (p is relative to a
+  // nearby origin, the cell's centroid in the mapper) or edge.
+  double scale = 0.0;
+  for (int v = 0; v < 4; ++v)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      scale = std::max(scale, std::fabs(p[v][k]));
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      scale = std::max(scale, std::fabs(e[i][k]));
+    }
   }
 
   for (int f = 0; f < 4; ++f)
@@ -49,6 +74,15 @@ bool ComputeTetraGeometry(const double p[4][3], const double s[4], TetraGeometry
       n[1] = -n[1];
       n[2] = -n[2];
       w = -w;
+    }
+    // A vertex within a few float steps of its opposite face: the planes,
+    // rounded to float, cannot tell the cell's sides apart (a nearly flat
+    // cell's faces can all end up facing one way, the cell unbounded along
+    // the ray). Its volume is beyond single precision: flat.
+    if (-(n[0] * opposite[0] + n[1] * opposite[1] + n[2] * opposite[2] + w) <=
+      FlatTolerance * scale)
+    {
+      return false;
     }
     out.Planes[f][0] = static_cast<float>(n[0]);
     out.Planes[f][1] = static_cast<float>(n[1]);

@@ -30,7 +30,9 @@ struct TetraGeometry
  * Compute the planes and gradient of tetrahedron p with vertex scalars s.
  * Coordinates should be relative to a nearby origin (the mapper uses the
  * mesh's centre) so that single precision keeps thin cells exact enough.
- * Returns false for a flat tetrahedron (zero volume).
+ * Returns false for a flat tetrahedron: zero volume, or a vertex within 8
+ * float steps (8 FLT_EPSILON of the cell's size) of its opposite face, where
+ * the planes rounded to float no longer bound the cell.
  */
 VTKPTRENDERING_EXPORT bool ComputeTetraGeometry(
   const double p[4][3], const double s[4], TetraGeometry& out);
