@@ -11,7 +11,10 @@
 #include "ptRenderTarget.h"
 #include "ptTetrahedralMesh.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellTypes.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkIdTypeArray.h"
@@ -31,6 +34,7 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -131,6 +135,37 @@ public:
 
 private:
   std::ostringstream Stream;
+};
+
+// What the internal tetrahedralizer (and its executive) say, kept to be
+// said by the mapper, through its own ErrorEvent and WarningEvent and once
+// per input, not on the terminal and again on every frame.
+struct FilterMessages
+{
+  std::string Error;
+  std::vector<std::string> Warnings;
+
+  static void Collect(vtkObject* caller, unsigned long event, void* self, void* callData)
+  {
+    auto* m = static_cast<FilterMessages*>(self);
+    if (vtkExecutive::SafeDownCast(caller) || !callData)
+    {
+      return; // "Algorithm ... returned failure": the filter said why
+    }
+    // "ERROR: In file, line n\nvtkPTTetrahedralize (0x...): text\n\n": the text.
+    std::string text = static_cast<const char*>(callData);
+    const auto at = text.find("): ");
+    text = at == std::string::npos ? text : text.substr(at + 3);
+    text.erase(text.find_last_not_of(" .\n") + 1);
+    if (event == vtkCommand::ErrorEvent && m->Error.empty())
+    {
+      m->Error = text;
+    }
+    else if (event == vtkCommand::WarningEvent)
+    {
+      m->Warnings.push_back(text);
+    }
+  }
 };
 
 // The value in [first, last] whose name is `name`, or -1.
@@ -470,12 +505,21 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   {
     // Polygonal data, lines, vertices: nothing has a volume (said here once,
     // not by the tetrahedralizer on every frame).
+    // (vtkUnstructuredGrid's GetCellTypes is deprecated in VTK 9.2 and says so.)
     vtkNew<vtkCellTypes> types;
-    pointSource->GetCellTypes(types);
-    bool anyVolume = false;
-    for (vtkIdType t = 0; t < types->GetNumberOfTypes() && !anyVolume; ++t)
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(pointSource);
+    vtkUnsignedCharArray* distinct = grid ? grid->GetDistinctCellTypesArray() : nullptr;
+    if (!grid)
     {
-      anyVolume = vtkCellTypes::GetDimension(types->GetCellType(t)) == 3;
+      pointSource->GetCellTypes(types);
+    }
+    bool anyVolume = false;
+    const vtkIdType numTypes = grid ? (distinct ? distinct->GetNumberOfTuples() : 0)
+                                    : types->GetNumberOfTypes();
+    for (vtkIdType t = 0; t < numTypes && !anyVolume; ++t)
+    {
+      anyVolume =
+        vtkCellTypes::GetDimension(grid ? distinct->GetValue(t) : types->GetCellType(t)) == 3;
     }
     if (!anyVolume && pointSource->GetNumberOfCells() > 0)
     {
@@ -489,13 +533,30 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
     }
     vtkNew<vtkPTTetrahedralize> tetrahedralize;
     tetrahedralize->SetInputData(pointSource);
+    FilterMessages said;
+    vtkNew<vtkCallbackCommand> collect;
+    collect->SetCallback(&FilterMessages::Collect);
+    collect->SetClientData(&said);
+    for (vtkObject* o : { static_cast<vtkObject*>(tetrahedralize),
+           static_cast<vtkObject*>(tetrahedralize->GetExecutive()) })
+    {
+      o->AddObserver(vtkCommand::ErrorEvent, collect);
+      o->AddObserver(vtkCommand::WarningEvent, collect);
+    }
     tetrahedralize->Update();
     mesh.Tetrahedra = tetrahedralize->GetOutput();
-    if (!mesh.Tetrahedra || mesh.Tetrahedra->GetNumberOfPoints() != pointSource->GetNumberOfPoints())
+    if (!said.Error.empty() || !mesh.Tetrahedra ||
+      mesh.Tetrahedra->GetNumberOfPoints() != pointSource->GetNumberOfPoints())
     {
-      this->InputError(Message() << "Tetrahedralizing the input failed.", vol);
+      this->InputError(Message() << "Tetrahedralizing the input failed"
+                                 << (said.Error.empty() ? "" : ": ") << said.Error << ".",
+        vol);
       mesh.Tetrahedra = nullptr;
       return false;
+    }
+    for (const std::string& warning : said.Warnings)
+    {
+      vtkWarningMacro(<< warning);
     }
   }
 
