@@ -49,7 +49,9 @@ json Parse(const std::string& path)
     }
     return doc;
   }
-  catch (const json::parse_error& e)
+  // parse_error, and out_of_range for a number beyond double's range
+  // ("number overflow parsing '1e600'"): both are malformed input.
+  catch (const json::exception& e)
   {
     // "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
     std::string msg = e.what();
