@@ -39,7 +39,8 @@ endfunction ()
 # only when those are built (PT_BUILD_PLUGIN, PT_BUILD_PTRENDER,
 # PT_BUILD_BENCHMARK); Accuracy and Ordering leave out their cases that
 # need ptrender or are benchmarks.
-set(pt_test_areas Setup Algorithms Filters Ordering Rendering Reference Accuracy Python Install)
+set(pt_test_areas Setup Algorithms Filters Ordering Rendering Reference Accuracy Python Install
+  Stress)
 if (NOT PT_SANITIZE)
   list(APPEND pt_test_areas Sanitizer) # a sanitized tree does not build another
 endif ()
