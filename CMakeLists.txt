@@ -27,6 +27,17 @@ if (PT_SANITIZE)
   add_link_options("-fsanitize=${PT_SANITIZE}")
 endif ()
 
+# The fuzz target of the parsers (Testing/Fuzz, README.md "Limits and bad
+# input"): -DPT_FUZZ=ON with clang builds `ptfuzz` (libFuzzer) and
+# instruments the project's code for it. The test FuzzReaders builds such a
+# tree and runs it on the seed corpus.
+option(PT_FUZZ "Build the libFuzzer target ptfuzz (clang only)" OFF)
+if (PT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(BUILD_SHARED_LIBS ON)

@@ -53,6 +53,7 @@ endif ()
 if (PT_BUILD_BENCHMARK)
   list(APPEND pt_test_areas Benchmark)
 endif ()
+list(APPEND pt_test_areas Fuzz) # with PT_FUZZ only the target ptfuzz, else its test
 foreach (area IN LISTS pt_test_areas)
   add_subdirectory(${area})
 endforeach ()

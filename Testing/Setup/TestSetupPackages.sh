@@ -38,9 +38,12 @@ echo "closure: $(wc -l <<<"$closure") packages${norec:+ (without recommends)}"
 # tools the tests run, the headers ParaView's CMake config asks for, and the
 # Python modules the tests import with /usr/bin/python3.
 files=()
-for c in cmake ninja g++ xvfb-run xauth Xvfb mpiexec pvbatch pvpython; do
+for c in cmake ninja g++ clang++ xvfb-run xauth Xvfb mpiexec pvbatch pvpython; do
   p=$(command -v "$c") && files+=("$p") || { echo "FAIL: $c is not on PATH"; status=1; }
 done
+# libFuzzer's runtime, which the fuzz target (Testing/Fuzz) links.
+p="$(clang++ -print-resource-dir 2>/dev/null)/lib/linux/libclang_rt.fuzzer-x86_64.a"
+[ -e "$p" ] && files+=("$p") || { echo "FAIL: libclang_rt.fuzzer-x86_64.a not found"; status=1; }
 files+=(/usr/bin/python3)
 while read -r f; do files+=("$f"); done < <(
   cat /usr/lib/*/cmake/paraview-5.11/*-targets-*.cmake /usr/lib/*/cmake/paraview-5.11/vtk/*-targets-*.cmake 2>/dev/null |
