@@ -80,3 +80,17 @@ paraview_add_plugin(ProjectedTetrahedra
   MODULES            PT::Filters PT::Rendering PT::ServerManager
   SERVER_MANAGER_XML "${PROJECT_SOURCE_DIR}/XML/ProjectedTetrahedra.xml"
   ${pt_help_args})
+if (PT_PLUGIN_HELP)
+  # ParaView 5.11's help rules miss two dependencies: the pages (and their
+  # .xslt stamp) on the XML they are made from, and the .qch on the pages
+  # (an order dependency only). Without these an edited XML leaves stale
+  # help in the plugin until a clean build.
+  add_custom_command(
+    OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/ProjectedTetrahedra_doc.xslt"
+    DEPENDS "${PROJECT_SOURCE_DIR}/XML/ProjectedTetrahedra.xml"
+    APPEND)
+  add_custom_command(
+    OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/ProjectedTetrahedra.qch"
+    DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/ProjectedTetrahedra_doc.xslt"
+    APPEND)
+endif ()

@@ -484,7 +484,7 @@
                             number_of_elements="1"
                             default_values="0.0">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>vtkVolumeProperty's Ambient for Shade.</Documentation>
+        <Documentation>The ambient coefficient of the lighting with Shade on, as vtkVolumeProperty's Ambient.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
         </Hints>
@@ -495,7 +495,7 @@
                             number_of_elements="1"
                             default_values="0.7">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>vtkVolumeProperty's Diffuse for Shade.</Documentation>
+        <Documentation>The diffuse coefficient of the lighting with Shade on, as vtkVolumeProperty's Diffuse.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
         </Hints>
@@ -506,7 +506,7 @@
                             number_of_elements="1"
                             default_values="0.2">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>vtkVolumeProperty's Specular for Shade.</Documentation>
+        <Documentation>The specular coefficient of the lighting with Shade on, as vtkVolumeProperty's Specular.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
         </Hints>
@@ -517,7 +517,7 @@
                             number_of_elements="1"
                             default_values="10.0">
         <DoubleRangeDomain name="range" min="0" max="128" />
-        <Documentation>vtkVolumeProperty's Specular Power for Shade.</Documentation>
+        <Documentation>The exponent of the specular highlight with Shade on, as vtkVolumeProperty's Specular Power.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
         </Hints>
