@@ -7,6 +7,7 @@
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
@@ -328,6 +329,53 @@ vtkSmartPointer<vtkUnstructuredGrid> WithoutNonFiniteCells(vtkUnstructuredGrid* 
   cells->SetData(offsets, connectivity);
   auto result = vtkSmartPointer<vtkUnstructuredGrid>::New();
   result->SetPoints(points);
+  result->SetCells(VTK_TETRA, cells);
+  tetPoints.swap(kept);
+  return result;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkUnstructuredGrid> WithoutGhostCells(
+  vtkUnstructuredGrid* tets, std::vector<vtkIdType>& tetPoints, vtkIdType& removed)
+{
+  removed = 0;
+  vtkUnsignedCharArray* ghosts = tets->GetCellGhostArray();
+  const vtkIdType numCells = static_cast<vtkIdType>(tetPoints.size() / 4);
+  if (!ghosts || ghosts->GetNumberOfValues() < numCells)
+  {
+    return tets;
+  }
+  const unsigned char skip = vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL;
+  const unsigned char* g = ghosts->GetPointer(0);
+  removed = static_cast<vtkIdType>(
+    std::count_if(g, g + numCells, [skip](unsigned char v) { return (v & skip) != 0; }));
+  if (removed == 0)
+  {
+    return tets;
+  }
+  std::vector<vtkIdType> kept;
+  kept.reserve(4 * static_cast<std::size_t>(numCells - removed));
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if ((g[c] & skip) == 0)
+    {
+      kept.insert(kept.end(), &tetPoints[4 * c], &tetPoints[4 * c] + 4);
+    }
+  }
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(static_cast<vtkIdType>(kept.size() / 4) + 1);
+  for (vtkIdType c = 0; c < offsets->GetNumberOfTuples(); ++c)
+  {
+    offsets->SetValue(c, 4 * c);
+  }
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(kept.size()));
+  std::copy(kept.begin(), kept.end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  auto result = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  result->SetPoints(tets->GetPoints());
+  result->GetPointData()->ShallowCopy(tets->GetPointData());
   result->SetCells(VTK_TETRA, cells);
   tetPoints.swap(kept);
   return result;

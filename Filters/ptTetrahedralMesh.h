@@ -103,6 +103,21 @@ VTKPTFILTERS_EXPORT vtkSmartPointer<vtkUnstructuredGrid> WithoutNonFiniteCells(
   vtkIdType& removed);
 
 /**
+ * The tetrahedra that are drawn: those that are not ghost copies of a
+ * cell another piece owns (vtkGhostType vtkDataSetAttributes::
+ * DUPLICATECELL: ghost levels from a reader, vtkGhostCellsGenerator, a
+ * piece filter) nor blanked (HIDDENCELL). A volume composites every cell
+ * it draws, so a duplicate drawn beside its owner adds its opacity twice.
+ * Returns `tets` itself, `removed` 0, when it has no such cell (or no
+ * ghost array); else a new grid of the other cells, in their order, on the
+ * same points and point data (the point ids, and so the scalars, are
+ * unchanged). `tetPoints` must be CopyTetrahedra's of `tets`, and becomes
+ * the result's. `tets` is never modified.
+ */
+VTKPTFILTERS_EXPORT vtkSmartPointer<vtkUnstructuredGrid> WithoutGhostCells(
+  vtkUnstructuredGrid* tets, std::vector<vtkIdType>& tetPoints, vtkIdType& removed);
+
+/**
  * The cell array `cellScalars` of `input` averaged to its points
  * (vtkCellDataToPointData semantics) on a shallow copy of `input` holding
  * only that array. Returns the copy, whose point data holds the averaged

@@ -413,6 +413,7 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
   mesh.ColorsBuiltFrom = 0;
   mesh.WorldBuiltFrom = 0;
   this->NumberOfNonFiniteCells = 0;
+  this->NumberOfGhostCells = 0;
 
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
@@ -519,6 +520,9 @@ bool vtkPTVolumeMapper::UpdateMesh(vtkVolume* vol)
     mesh.Tetrahedra = nullptr;
     return false;
   }
+  // Ghost copies of another piece's cells and blanked cells are not drawn
+  // (ptTetrahedralMesh.h): a duplicate would be composited twice.
+  mesh.Tetrahedra = pt::WithoutGhostCells(mesh.Tetrahedra, mesh.TetPoints, this->NumberOfGhostCells);
   // Cells touching a NaN or an infinity are dropped (ptTetrahedralMesh.h),
   // said once for this input.
   mesh.Tetrahedra = pt::WithoutNonFiniteCells(
@@ -1096,7 +1100,7 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tetrahedra: " << this->NumberOfTetrahedra << ", triangles drawn "
      << this->NumberOfTrianglesDrawn << ", behind the eye " << this->NumberOfCellsBehindEye
      << ", degenerate " << this->NumberOfDegenerateCells << ", non-finite "
-     << this->NumberOfNonFiniteCells << ", transparent "
+     << this->NumberOfNonFiniteCells << ", ghost " << this->NumberOfGhostCells << ", transparent "
      << this->NumberOfTransparentCells << ", outside the view " << this->NumberOfCellsOutsideView
      << ", covering no pixel centre " << this->NumberOfCellsCoveringNoPixel << "\n";
 }

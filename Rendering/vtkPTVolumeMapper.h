@@ -400,6 +400,13 @@ public:
    */
   vtkIdType GetNumberOfNonFiniteCells() const { return this->NumberOfNonFiniteCells; }
   /**
+   * Cells of the input not drawn because vtkGhostType marks them as ghost
+   * copies of another piece's cells (DUPLICATECELL: ghost levels from a
+   * reader or a ghost-cell generator) or as blanked (HIDDENCELL). Counted
+   * once per input; not among GetNumberOfTetrahedra.
+   */
+  vtkIdType GetNumberOfGhostCells() const { return this->NumberOfGhostCells; }
+  /**
    * Tetrahedra in front of the near plane whose projected bounding box holds
    * no pixel centre: no pixel can light, so they are not drawn (both methods).
    */
@@ -481,6 +488,7 @@ protected:
   vtkIdType NumberOfCellsOutsideView = 0;
   vtkIdType NumberOfDegenerateCells = 0;
   vtkIdType NumberOfNonFiniteCells = 0;
+  vtkIdType NumberOfGhostCells = 0;
   vtkIdType NumberOfCellsCoveringNoPixel = 0;
   bool LastRenderAborted = false;
 

@@ -1,4 +1,5 @@
-// pt::CopyTetrahedra, CopyPoints, CopyScalars, WithoutNonFiniteCells and
+// pt::CopyTetrahedra, CopyPoints, CopyScalars, WithoutNonFiniteCells,
+// WithoutGhostCells and
 // AverageCellScalarsToPoints (Filters/ptTetrahedralMesh.h), the one
 // extraction every consumer of a tetrahedral mesh calls: what it copies, and
 // what it refuses or drops with which problem, on meshes a reader or
@@ -10,11 +11,13 @@
 
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
@@ -183,6 +186,36 @@ int main()
     kept->GetPoint(2, p2);
     Check(removed == 2 && kept->GetNumberOfCells() == 0 && ids.empty() && std::isfinite(p2[1]),
       "an infinite coordinate in both cells: both removed, every point finite");
+  }
+  {
+    // Ghost cells (vtkGhostType): a DUPLICATECELL copy and a HIDDENCELL are
+    // left out, a cell with only another ghost bit is kept.
+    vtkNew<vtkUnstructuredGrid> ug = TwoTetrahedra(false);
+    std::vector<vtkIdType> ids;
+    pt::CopyTetrahedra(ug, ids);
+    vtkIdType removed = -1;
+    Check(pt::WithoutGhostCells(ug, ids, removed) == ug.GetPointer() && removed == 0,
+      "no ghost array: the same grid, nothing removed");
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghosts->SetNumberOfValues(2);
+    ghosts->SetValue(0, vtkDataSetAttributes::REFINEDCELL);
+    ghosts->SetValue(1, 0);
+    ug->GetCellData()->AddArray(ghosts);
+    Check(pt::WithoutGhostCells(ug, ids, removed) == ug.GetPointer() && removed == 0,
+      "no duplicate or hidden cell: the same grid");
+    ghosts->SetValue(1, vtkDataSetAttributes::DUPLICATECELL);
+    vtkSmartPointer<vtkUnstructuredGrid> kept = pt::WithoutGhostCells(ug, ids, removed);
+    Check(kept != ug.GetPointer() && removed == 1 && kept->GetNumberOfCells() == 1 &&
+        kept->GetNumberOfPoints() == 5 && kept->GetPoints() == ug->GetPoints() &&
+        ids == std::vector<vtkIdType>({ 0, 1, 2, 3 }),
+      "a duplicate cell left out, the other kept on the same points");
+    Check(ug->GetNumberOfCells() == 2, "the input is not modified");
+    pt::CopyTetrahedra(ug, ids);
+    ghosts->SetValue(0, vtkDataSetAttributes::HIDDENCELL);
+    kept = pt::WithoutGhostCells(ug, ids, removed);
+    Check(removed == 2 && kept->GetNumberOfCells() == 0 && ids.empty(),
+      "a hidden cell and a duplicate: both left out");
   }
   return pttest::ExitCode();
 }
