@@ -153,3 +153,29 @@ set_tests_properties(ParaViewPTInteractive PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
   FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
   TIMEOUT 300)
+
+# ParaViewPTParallel: parallel images equal to serial. A pvpython driver runs
+# pvbatch on 1 rank and under mpiexec on 2 and 3, on SPX (non-convex) from
+# ../shared/data redistributed by ParaView's RedistributeDataSet (Split
+# cells) with Use Data Partitions, and compares the images (exact: within
+# 2/255 at 2 ranks, 4/255 at 3, IceT's 8-bit compositing; classic: no
+# further from the exact image than in serial); a .pvtu with one ghost
+# level draws each cell once. Skips (125) without the data.
+if (PT_PVPYTHON AND PT_MPIEXEC)
+  set(pt_parallel_flags)
+  foreach (pt_flag IN LISTS pt_mpi_flags)
+    list(APPEND pt_parallel_flags "--mpi-flag=${pt_flag}")
+  endforeach ()
+  add_test(NAME ParaViewPTParallel
+    COMMAND "${PT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPTParallel.py"
+      --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+      --pvbatch "${pt_pvbatch}" --mpiexec "${PT_MPIEXEC}" ${pt_parallel_flags}
+      --data "${PT_DATA_DIR}"
+      -T "${PT_TEST_OUTPUT_DIR}/ParaViewPTParallel")
+  set_tests_properties(ParaViewPTParallel PROPERTIES
+    LABELS "paraview;rendering;mpi;parallel"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
+    FAIL_REGULAR_EXPRESSION "Traceback"
+    SKIP_RETURN_CODE 125
+    TIMEOUT 900)
+endif ()
