@@ -292,6 +292,10 @@ bool vtkPTReferenceRenderer::UpdateMesh()
                          : ": the input's cells are corrupt."));
     return false;
   }
+  // Ghost copies of cells another piece owns, and blanked cells, are not
+  // part of the volume: the mapper does not draw them either.
+  vtkIdType ghostCells = 0;
+  pt::WithoutGhostCells(input, tetPoints, ghostCells);
   std::vector<double> xyz;
   pt::CopyPoints(input, xyz);
   const vtkIdType numPoints = input->GetNumberOfPoints();

@@ -17,12 +17,16 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -213,6 +217,31 @@ int main()
       model, maxDiff, top, bottom, static_cast<long long>(ref->GetNumberOfSegments()),
       ref->GetLastRenderTime());
     PT_CHECK(top > 10.0 && bottom < 0.1 * top);
+  }
+
+  // A ghost copy of the cell (vtkGhostType DUPLICATECELL, as a piece with
+  // ghost levels has) and a blanked cell (HIDDENCELL) are not part of the
+  // volume: the image equals the one of the cell alone, bit for bit.
+  {
+    std::vector<float> alone(ref->GetImage()->GetPointer(0),
+      ref->GetImage()->GetPointer(0) + 4 * 40 * 30);
+    auto ghosted = MakeGrid();
+    const vtkIdType ids[4] = { 0, 1, 2, 3 };
+    ghosted->InsertNextCell(VTK_TETRA, 4, ids);
+    ghosted->InsertNextCell(VTK_TETRA, 4, ids);
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghosts->InsertNextValue(0);
+    ghosts->InsertNextValue(vtkDataSetAttributes::DUPLICATECELL);
+    ghosts->InsertNextValue(vtkDataSetAttributes::HIDDENCELL);
+    ghosted->GetCellData()->AddArray(ghosts);
+    ref->SetInputData(ghosted);
+    log.Reset();
+    PT_CHECK(ref->Render() == 1 && log.Count == 0);
+    const float* px = ref->GetImage()->GetPointer(0);
+    PT_CHECK(std::equal(alone.begin(), alone.end(), px));
+    std::printf("ghost and hidden copies of the cell: image %s the cell's alone\n",
+      std::equal(alone.begin(), alone.end(), px) ? "equals" : "differs from");
   }
   return pttest::Finish("TestReferenceWrapper");
 }
