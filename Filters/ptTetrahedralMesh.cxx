@@ -36,6 +36,23 @@ void AtomicMin(std::atomic<vtkIdType>& target, vtkIdType value)
   }
 }
 
+/// Tetrahedra of 4 point ids each, in order (`ids`: 4 per cell), as a cell array.
+vtkSmartPointer<vtkCellArray> TetrahedraCells(const std::vector<vtkIdType>& ids)
+{
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(static_cast<vtkIdType>(ids.size() / 4) + 1);
+  for (vtkIdType c = 0; c < offsets->GetNumberOfTuples(); ++c)
+  {
+    offsets->SetValue(c, 4 * c);
+  }
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
+  std::copy(ids.begin(), ids.end(), connectivity->GetPointer(0));
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
 bool ValidTetrahedron(vtkIdType npts, const vtkIdType* pts, vtkIdType numPoints)
 {
   if (npts != 4)
@@ -316,17 +333,7 @@ vtkSmartPointer<vtkUnstructuredGrid> WithoutNonFiniteCells(vtkUnstructuredGrid* 
     }
     points->SetPoint(i, &xyz[3 * i]);
   }
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfTuples(static_cast<vtkIdType>(kept.size() / 4) + 1);
-  for (vtkIdType c = 0; c < offsets->GetNumberOfTuples(); ++c)
-  {
-    offsets->SetValue(c, 4 * c);
-  }
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(kept.size()));
-  std::copy(kept.begin(), kept.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
+  vtkSmartPointer<vtkCellArray> cells = TetrahedraCells(kept);
   auto result = vtkSmartPointer<vtkUnstructuredGrid>::New();
   result->SetPoints(points);
   result->SetCells(VTK_TETRA, cells);
@@ -362,17 +369,7 @@ vtkSmartPointer<vtkUnstructuredGrid> WithoutGhostCells(
       kept.insert(kept.end(), &tetPoints[4 * c], &tetPoints[4 * c] + 4);
     }
   }
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfTuples(static_cast<vtkIdType>(kept.size() / 4) + 1);
-  for (vtkIdType c = 0; c < offsets->GetNumberOfTuples(); ++c)
-  {
-    offsets->SetValue(c, 4 * c);
-  }
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(kept.size()));
-  std::copy(kept.begin(), kept.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
+  vtkSmartPointer<vtkCellArray> cells = TetrahedraCells(kept);
   auto result = vtkSmartPointer<vtkUnstructuredGrid>::New();
   result->SetPoints(tets->GetPoints());
   result->GetPointData()->ShallowCopy(tets->GetPointData());
