@@ -14,6 +14,7 @@
 //   fall back to drawing in cell order;
 // - the next frame draws everything again and gives the full frame's image,
 //   value for value (no state left behind).
+#include "ptBuiltInSceneView.h"
 #include "ptTestSupport.h"
 
 #include "vtkPTBinaryStarSource.h"
@@ -44,33 +45,16 @@ namespace
 constexpr int Width = 160;
 constexpr int Height = 120;
 
-struct Scene
+struct Scene : pttest::BuiltInSceneView
 {
-  vtkNew<vtkPTVolumeMapper> Mapper;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
   pttest::EventCounter MapperErrors{ this->Mapper, vtkCommand::ErrorEvent };
   pttest::EventCounter WindowErrors{ this->Window, vtkCommand::ErrorEvent };
   pttest::EventCounter Progress{ this->Mapper, vtkCommand::ProgressEvent };
   pttest::EventCounter AbortChecks{ this->Window, vtkCommand::AbortCheckEvent };
 
   explicit Scene(vtkUnstructuredGrid* mesh)
+    : BuiltInSceneView(mesh, Width, Height)
   {
-    vtkPTBuiltInScene::ConfigureProperty(this->Property);
-    this->Mapper->SetInputData(mesh);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Renderer->SetBackground(0.1, 0.2, 0.3);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->SetMultiSamples(0);
-    this->Window->SetSize(Width, Height);
-    this->Window->AddRenderer(this->Renderer);
-    double bounds[6];
-    mesh->GetBounds(bounds);
-    vtkPTBuiltInScene::ConfigureCamera(this->Renderer->GetActiveCamera(), bounds);
   }
 
   /// The mapper's own progress: what comes after the pipeline's 0 and 1.

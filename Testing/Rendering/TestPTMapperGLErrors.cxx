@@ -17,6 +17,7 @@
 //   it and what was done, false; true with no flag set.
 // Linux only (RLIMIT_AS); skipped (125) under AddressSanitizer, which
 // reserves terabytes of address space.
+#include "ptBuiltInSceneView.h"
 #include "ptTestSupport.h"
 
 #include "ptGLError.h"
@@ -61,34 +62,17 @@ namespace
 {
 constexpr int Size = 512;
 
-struct Scene
+struct Scene : pttest::BuiltInSceneView
 {
-  vtkNew<vtkPTVolumeMapper> Mapper;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
   pttest::EventCounter Errors{ this->Mapper, vtkCommand::ErrorEvent };
   pttest::EventCounter Warnings{ this->Mapper, vtkCommand::WarningEvent };
 
   explicit Scene(vtkUnstructuredGrid* mesh)
+    : BuiltInSceneView(mesh, Size, Size)
   {
-    vtkPTBuiltInScene::ConfigureProperty(this->Property);
-    this->Mapper->SetInputData(mesh);
     this->Mapper->SetScalarModeToUsePointFieldData();
     this->Mapper->SelectScalarArray("density");
     this->Mapper->SetCaptureVolumeImage(true);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Renderer->SetBackground(0.1, 0.2, 0.3);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->SetMultiSamples(0);
-    this->Window->SetSize(Size, Size);
-    this->Window->AddRenderer(this->Renderer);
-    double bounds[6];
-    mesh->GetBounds(bounds);
-    vtkPTBuiltInScene::ConfigureCamera(this->Renderer->GetActiveCamera(), bounds);
   }
 
   /// Renders; the window's pixels.
