@@ -315,7 +315,8 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   std::string fragment = this->FragmentShader ? this->FragmentShader : ptExactFS;
   vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec",
     "#define PT_CELL_CHUNKS " + std::to_string(std::max(1, this->NumberOfChunks)) + "\n" +
-      (this->LinearTau ? "#define PT_LINEAR_TAU 1\n" : "") + ptCellRayFS);
+      (this->LinearTau ? "#define PT_LINEAR_TAU 1\n" : "") +
+      (frame.OpaqueScene ? "#define PT_SCENE_DEPTH 1\n" : "") + ptCellRayFS);
   // Shading: the exact method's own shader only (the intensity modes are not lit, as in VTK).
   const bool shaded = !this->FragmentShader && frame.Shading.Enabled;
   // The lighting path and the number of lights are compiled in (llvmpipe

@@ -71,6 +71,12 @@ struct FrameState
   /// order is then only the fallback's).
   bool OrderIndependent = false;
 
+  /// Opaque geometry may end the volume's rays: the renderer draws opaque
+  /// props besides the volume, keeps an earlier layer's depth, or the
+  /// mapper draws grid bars. When false, the exact method's fragments do
+  /// not read the scene's depth (every ray runs to the far plane).
+  bool OpaqueScene = true;
+
   /// Shading (vtkVolumeProperty::GetShade) with the renderer's lights, in
   /// world coordinates (ptShading.h); off unless the mapper sets it.
   ShadingModel Shading;

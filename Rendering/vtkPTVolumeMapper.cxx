@@ -33,6 +33,7 @@
 #include "vtkPTTetrahedralize.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -176,6 +177,30 @@ struct FilterMessages
     }
   }
 };
+
+// Whether anything drawn before the volume in `ren` may have left a depth
+// in front of the far plane: a visible prop with opaque geometry that is
+// not a volume (vtkVolume says it has opaque geometry, as vtkProp does,
+// and 2-D props draw over the image), or a depth kept from another layer.
+bool RendererHasOpaqueGeometry(vtkRenderer* ren, vtkVolume* vol)
+{
+  if (ren->GetPreserveDepthBuffer())
+  {
+    return true;
+  }
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop != vol && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
+      !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 // The value in [first, last] whose name is `name`, or -1.
 int FromName(const char* name, int first, int last, const char* (*nameOf)(int))
@@ -323,6 +348,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // the pixel grid it is drawn on (AutoAdjustSampleDistances).
   pt::FrameState frame(ren);
   frame.NumberOfCells = this->NumberOfTetrahedra;
+  frame.OpaqueScene = this->GridBars > 0 || RendererHasOpaqueGeometry(ren, vol);
   const double previousDistance = impl.AutoDistance;
   frame.ReduceImage(this->ChooseImageSampleDistance(ren, vol));
   this->LastImageSampleDistance = static_cast<float>(frame.ImageSampleDistance);

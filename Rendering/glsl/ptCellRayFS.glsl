@@ -75,40 +75,37 @@ bool CellSegment(int cell, out float sFront, out float sBack, out float segmentL
   vec3 q = origin - c;
   vec3 o = q - dot(q, dir) * dir; // o - c
 
-  // Inside the cell every plane's signed distance is negative.
+  // Inside the cell every plane's signed distance is negative. Branch
+  // free (llvmpipe runs both sides of a branch): t is not used where nd is 0.
   float tEnter = -3.0e38;
   float tExit = 3.0e38;
+  bool outside = false;
   for (int k = 0; k < 4; ++k)
   {
     vec4 plane = CellTexel(cell, k);
     float nd = dot(plane.xyz, dir);
     float dist = dot(plane.xyz, o) + plane.w;
-    if (nd > 0.0)
-    {
-      tExit = min(tExit, -dist / nd);
-    }
-    else if (nd < 0.0)
-    {
-      tEnter = max(tEnter, -dist / nd);
-    }
-    else if (dist > 0.0)
-    {
-      return false; // parallel to a face, outside it
-    }
+    float t = -dist / nd;
+    tExit = (nd > 0.0) ? min(tExit, t) : tExit;
+    tEnter = (nd < 0.0) ? max(tEnter, t) : tEnter;
+    outside = outside || (nd == 0.0 && dist > 0.0); // parallel to a face, outside it
   }
   // Nothing outside the clipping range is seen.
   vec3 oFromCenter = c + o;
   float depthRate = dot(viewDirection, dir); // > 0: depth gained per unit along the ray
   tEnter = max(tEnter, (nearOffset - dot(viewDirection, oFromCenter)) / depthRate);
   tExit = min(tExit, (farOffset - dot(viewDirection, oFromCenter)) / depthRate);
-  // An opaque surface ends the segment.
+#ifdef PT_SCENE_DEPTH
+  // An opaque surface ends the segment (only compiled in where the scene
+  // has opaque geometry: FrameState::OpaqueScene).
   float opaque = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
   if (opaque < 1.0)
   {
     vec4 w = clipToWorld * vec4(ndcXY, 2.0 * opaque - 1.0, 1.0);
     tExit = min(tExit, dot((w.xyz / w.w - c) - o, dir));
   }
-  if (tEnter >= tExit)
+#endif
+  if (outside || tEnter >= tExit)
   {
     return false;
   }
