@@ -146,6 +146,51 @@ int CoveringPolygon(const double points[4][2], double margin, double out[4][2], 
   return n;
 }
 
+bool CoveringTriangle(const double quad[4][2], double out[3][2])
+{
+  int best = -1;
+  double bestArea = 0.0, bestT = 0.0;
+  for (int a = 0; a < 4; ++a)
+  {
+    const double* A = quad[a];
+    const double* B = quad[(a + 1) % 4];
+    const double* C = quad[(a + 2) % 4];
+    const double* D = quad[(a + 3) % 4];
+    const double e1[2] = { B[0] - A[0], B[1] - A[1] };
+    const double e2[2] = { D[0] - A[0], D[1] - A[1] };
+    const double c[2] = { C[0] - A[0], C[1] - A[1] };
+    const double det = e1[0] * e2[1] - e1[1] * e2[0]; // twice the area of A, B, D
+    if (!(det > 0.0))
+    {
+      continue; // a corner of no area (or not counter-clockwise)
+    }
+    const double u = (c[0] * e2[1] - c[1] * e2[0]) / det;
+    const double v = (e1[0] * c[1] - e1[1] * c[0]) / det;
+    const double t = u + v;
+    const double area = t * t * det; // twice the triangle's
+    if (u >= 0.0 && v >= 0.0 && t >= 1.0 && std::isfinite(area) && (best < 0 || area < bestArea))
+    {
+      best = a;
+      bestArea = area;
+      bestT = t;
+    }
+  }
+  if (best < 0)
+  {
+    return false;
+  }
+  const double* A = quad[best];
+  const double* B = quad[(best + 1) % 4];
+  const double* D = quad[(best + 3) % 4];
+  for (int k = 0; k < 2; ++k)
+  {
+    out[0][k] = A[k];
+    out[1][k] = A[k] + bestT * (B[k] - A[k]);
+    out[2][k] = A[k] + bestT * (D[k] - A[k]);
+  }
+  return true;
+}
+
 bool InsideConvexPolygon(const double polygon[][2], int n, const double p[2])
 {
   for (int i = 0; i < n; ++i)

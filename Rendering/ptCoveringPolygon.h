@@ -38,6 +38,21 @@ namespace pt
 VTKPTRENDERING_EXPORT int CoveringPolygon(
   const double points[4][2], double margin, double out[4][2], double mitreLimit = 16.0);
 
+/**
+ * A triangle holding the convex counter-clockwise quadrilateral quad, in
+ * out (counter-clockwise), for rasterizers whose cost goes with the
+ * primitives and the blocks of pixels each touches (llvmpipe shades every
+ * 4x4 block a primitive touches whole): the quad's two triangles shade
+ * the blocks along their shared diagonal twice, one triangle once. At
+ * each vertex A of the quad, with neighbours B and D and opposite vertex
+ * C = A + u (B - A) + v (D - A) (u, v >= 0, u + v >= 1 since the quad is
+ * convex), the triangle A, A + t (B - A), A + t (D - A) with t = u + v
+ * holds the quad (C lies on its third side); out is the smallest of the
+ * four, at most twice the quad's area for a parallelogram. False, out
+ * untouched, when no vertex gives one (a quad of no area).
+ */
+VTKPTRENDERING_EXPORT bool CoveringTriangle(const double quad[4][2], double out[3][2]);
+
 /// Whether p lies inside or on the convex counter-clockwise polygon of n vertices.
 VTKPTRENDERING_EXPORT bool InsideConvexPolygon(const double polygon[][2], int n, const double p[2]);
 

@@ -57,6 +57,26 @@ namespace pt
 namespace
 {
 constexpr double CoverageMargin = 1.0 / 32.0; // pixels; snapping moves vertices 1/512
+// A covering quadrilateral whose bounding box is at most this many pixels
+// on each side is drawn as one covering triangle (CoveringTriangle; twice
+// its area for a parallelogram, less for most), a larger one as its two
+// triangles: the extra pixels' fragments miss the cell and are discarded.
+constexpr double MaxOneTriangleSide = 16.0;
+
+bool SmallPolygon(const double polygon[4][2])
+{
+  double lo[2] = { polygon[0][0], polygon[0][1] };
+  double hi[2] = { polygon[0][0], polygon[0][1] };
+  for (int i = 1; i < 4; ++i)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      lo[k] = std::min(lo[k], polygon[i][k]);
+      hi[k] = std::max(hi[k], polygon[i][k]);
+    }
+  }
+  return hi[0] - lo[0] <= MaxOneTriangleSide && hi[1] - lo[1] <= MaxOneTriangleSide;
+}
 constexpr double CoverageGuardBand = 64.0;    // |NDC| beyond which a cell draws its back faces
 constexpr int ExactVertexFloats = 5;
 
@@ -183,7 +203,18 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     if (coverable)
     {
       double polygon[4][2];
-      const int n = CoveringPolygon(pixels, CoverageMargin, polygon);
+      int n = CoveringPolygon(pixels, CoverageMargin, polygon);
+      if (n == 4 && SmallPolygon(polygon))
+      {
+        // One triangle instead of two (ptCoveringPolygon.h): on small
+        // cells the two share most of the blocks the rasterizer shades.
+        double triangle[3][2];
+        if (CoveringTriangle(polygon, triangle))
+        {
+          std::copy(&triangle[0][0], &triangle[0][0] + 6, &polygon[0][0]);
+          n = 3;
+        }
+      }
       static const int fan[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
       for (int t = 0; t < n - 2; ++t)
       {

@@ -129,6 +129,62 @@ void CheckPolygon(const double pts[4][2], double margin, std::mt19937& rng, int 
   pttest::Check(missed == 0, "every point of the hull is covered", line);
   pttest::Check(missedNear == 0, "every point within the margin is covered", line);
 }
+// CoveringTriangle on a covering quadrilateral: counter-clockwise, it holds
+// the quad (its vertices and random points inside it), and its area is at
+// most `factor` times the quad's.
+void CheckTriangle(const double quad[4][2], double factor, std::mt19937& rng, int line)
+{
+  double tri[3][2];
+  if (!pt::CoveringTriangle(quad, tri))
+  {
+    pttest::Check(false, "a convex quadrilateral has a covering triangle", line);
+    return;
+  }
+  const double triArea = 0.5 * Cross(tri[0], tri[1], tri[2]);
+  const double quadArea = 0.5 * (Cross(quad[0], quad[1], quad[2]) + Cross(quad[0], quad[2], quad[3]));
+  pttest::Check(triArea > 0.0, "the triangle is counter-clockwise", line);
+  pttest::Check(triArea <= factor * quadArea * (1.0 + 1e-12), "the triangle is small", line);
+  // Inside within rounding: each vertex's distance outside an edge is
+  // below 1e-12 of the triangle's size.
+  const double size = std::max(std::fabs(tri[1][0] - tri[0][0]) + std::fabs(tri[2][0] - tri[0][0]),
+    std::fabs(tri[1][1] - tri[0][1]) + std::fabs(tri[2][1] - tri[0][1]));
+  auto inside = [&](const double p[2]) {
+    for (int i = 0; i < 3; ++i)
+    {
+      const double* a = tri[i];
+      const double* b = tri[(i + 1) % 3];
+      if (Cross(a, b, p) < -1e-12 * size * std::hypot(b[0] - a[0], b[1] - a[1]))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  int outside = 0;
+  for (int v = 0; v < 4; ++v)
+  {
+    outside += !inside(quad[v]);
+  }
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < 200; ++k)
+  {
+    // A random point of triangle 0 1 2 or 0 2 3 of the quad.
+    const int t = k % 2;
+    double r1 = unit(rng), r2 = unit(rng);
+    if (r1 + r2 > 1.0)
+    {
+      r1 = 1.0 - r1;
+      r2 = 1.0 - r2;
+    }
+    const double* a = quad[0];
+    const double* b = quad[1 + t];
+    const double* c = quad[2 + t];
+    const double p[2] = { a[0] + r1 * (b[0] - a[0]) + r2 * (c[0] - a[0]),
+      a[1] + r1 * (b[1] - a[1]) + r2 * (c[1] - a[1]) };
+    outside += !inside(p);
+  }
+  pttest::Check(outside == 0, "the triangle holds the quadrilateral", line);
+}
 } // namespace
 
 int main()
@@ -191,5 +247,32 @@ int main()
     }
     CheckPolygon(pts, margin, rng, __LINE__);
   }
+  // CoveringTriangle: a square and any parallelogram need twice their area,
+  // this trapezoid 1.5 times; every covering quadrilateral of a random hull has one.
+  const double square[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  const double skewed[4][2] = { { 0, 0 }, { 4, 1 }, { 5, 3 }, { 1, 2 } };
+  const double trapezoid[4][2] = { { 0, 0 }, { 4, 0 }, { 3, 1 }, { 1, 1 } };
+  CheckTriangle(square, 2.0, rng, __LINE__);
+  CheckTriangle(skewed, 2.0, rng, __LINE__);
+  CheckTriangle(trapezoid, 1.5, rng, __LINE__);
+  double tri[3][2];
+  const double flat[4][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 3, 0 } };
+  PT_CHECK(!pt::CoveringTriangle(flat, tri));
+  int quads = 0;
+  for (int t = 0; t < 300; ++t)
+  {
+    double pts[4][2];
+    for (auto& p : pts)
+    {
+      p[0] = coord(rng);
+      p[1] = coord(rng);
+    }
+    if (pt::CoveringPolygon(pts, margin, out) == 4)
+    {
+      CheckTriangle(out, 1e300, rng, __LINE__);
+      ++quads;
+    }
+  }
+  PT_CHECK(quads > 50);
   return pttest::Finish("TestCoveringPolygon");
 }
