@@ -21,6 +21,8 @@
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -59,6 +61,70 @@
 // ptCellPass), the A-buffer (ptABuffer) and the order check that tells
 // automatic ordering when it needs no A-buffer (ptOrderCheck). The frame's view, viewport,
 // order and counts are computed once (ptFrameState).
+namespace
+{
+// ReuseUnchangedImages: what a frame's float image depends on, besides
+// the scene's depth (a frame with opaque geometry is always drawn). A
+// frame whose key equals the last one drawn in full would draw the image
+// the render target still holds. Modification times where VTK keeps them
+// (a volume property's include its transfer functions', an input's its
+// arrays'), values where an object is set again every frame (ParaView and
+// ResetCameraClippingRange set the camera's clipping range, a headlight
+// follows the camera).
+struct FrameKey
+{
+  const void* Renderer = nullptr;
+  const void* Volume = nullptr;
+  vtkMTimeType Times[8] = {}; // mapper, volume, property, lights, input, mesh, world, colours
+  double WorldToClip[16] = {};
+  double Eye[4] = {};
+  int Size[2] = {};
+  int Origin[2] = {};
+  int Lights = 0;
+  bool TwoSided = false;
+
+  bool operator==(const FrameKey& o) const
+  {
+    return this->Renderer == o.Renderer && this->Volume == o.Volume &&
+      std::equal(this->Times, this->Times + 8, o.Times) &&
+      std::equal(this->WorldToClip, this->WorldToClip + 16, o.WorldToClip) &&
+      std::equal(this->Eye, this->Eye + 4, o.Eye) && this->Size[0] == o.Size[0] &&
+      this->Size[1] == o.Size[1] && this->Origin[0] == o.Origin[0] &&
+      this->Origin[1] == o.Origin[1] && this->Lights == o.Lights && this->TwoSided == o.TwoSided;
+  }
+};
+
+FrameKey MakeFrameKey(vtkPTVolumeMapper* mapper, const pt::MeshCache& mesh, vtkRenderer* ren,
+  vtkVolume* vol, const pt::FrameState& frame)
+{
+  FrameKey key;
+  key.Renderer = ren;
+  key.Volume = vol;
+  vtkMTimeType lights = 0;
+  vtkLightCollection* lightList = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lightList->InitTraversal(it);
+  while (vtkLight* light = lightList->GetNextLight(it))
+  {
+    lights = std::max(lights, light->GetMTime());
+    ++key.Lights;
+  }
+  auto* input = mapper->GetInput();
+  const vtkMTimeType times[8] = { mapper->GetMTime(), vol->GetMTime(),
+    vol->GetProperty() ? vol->GetProperty()->GetMTime() : 0, lights,
+    input ? input->GetMTime() : 0, mesh.MeshBuiltFrom, mesh.WorldBuiltFrom, mesh.ColorsBuiltFrom };
+  std::copy(times, times + 8, key.Times);
+  std::copy(frame.View.GetWorldToClip(), frame.View.GetWorldToClip() + 16, key.WorldToClip);
+  std::copy(frame.View.GetEye(), frame.View.GetEye() + 4, key.Eye);
+  key.Size[0] = frame.Size[0];
+  key.Size[1] = frame.Size[1];
+  key.Origin[0] = frame.Origin[0];
+  key.Origin[1] = frame.Origin[1];
+  key.TwoSided = ren->GetTwoSidedLighting() != 0;
+  return key;
+}
+} // namespace
+
 struct vtkPTVolumeMapper::Internals
 {
   pt::MeshCache Mesh; // the input, its colours and world points
@@ -93,6 +159,10 @@ struct vtkPTVolumeMapper::Internals
   vtkNew<vtkPTGridBarsSource> GridBarsSource;
   vtkNew<vtkPolyDataMapper> GridBarsMapper;
   vtkNew<vtkActor> GridBarsActor;
+
+  // --- ReuseUnchangedImages: the key of the last frame drawn in full.
+  FrameKey LastDrawn;
+  bool LastDrawnValid = false; // false after a failed, aborted or released frame
 
   // --- AutoAdjustSampleDistances: the last frame's time per renderer and
   // volume (a mapper may draw several), as VTK's ray-cast mapper keeps them.
@@ -383,6 +453,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Method == EXACT ? static_cast<pt::CellPass&>(impl.Exact) : impl.Classic;
   if (this->BlendMode != COMPOSITE_BLEND)
   {
+    impl.LastDrawnValid = false; // the intensity modes draw into the render target too
     // Maximum, minimum, average: no visibility order (RenderIntensity).
     const bool drawn = this->RenderIntensity(ren, vol, frame);
     this->LastRenderFailed = !drawn;
@@ -400,6 +471,28 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     return;
   }
+
+  // 0. Nothing the image depends on has changed: the last one again.
+  const FrameKey key = MakeFrameKey(this, impl.Mesh, ren, vol, frame);
+  const bool reusable = this->ReuseUnchangedImages && !this->CaptureVolumeImage &&
+    !frame.OpaqueScene && frame.Size[0] == frame.ViewportSize[0] &&
+    frame.Size[1] == frame.ViewportSize[1];
+  if (reusable && impl.LastDrawnValid && key == impl.LastDrawn)
+  {
+    vtkOpenGLRenderWindow* renWin = this->UseWindowOf(ren);
+    if (renWin && impl.Target.Composite(renWin, frame.ViewportSize, frame.Origin, this))
+    {
+      this->LastImageReused = true;
+      this->LastRenderFailed = false;
+      this->LastSortTime = this->LastDecomposeTime = this->LastDrawTime = 0.0;
+      total->StopTimer();
+      this->LastRenderTime = total->GetElapsedTime();
+      this->TimeToDraw = this->LastRenderTime;
+      return; // the frame time says nothing about drawing (AutoAdjustSampleDistances)
+    }
+  }
+  this->LastImageReused = false;
+  impl.LastDrawnValid = false;
 
   // 1. Visibility order, or none with the A-buffer [sort].
   vtkNew<vtkTimerLog> stage;
@@ -437,12 +530,15 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (drawn && !this->LastRenderAborted)
   {
     impl.SetFrameTime(ren, vol, frameTimer->GetElapsedTime());
+    impl.LastDrawn = key;
+    impl.LastDrawnValid = reusable;
   }
   else
   {
     impl.AutoDistance = previousDistance; // as VTK: an unfinished frame says nothing
   }
 }
+
 
 //------------------------------------------------------------------------------
 // AutoAdjustSampleDistances (see the header): the still frames' distance,
@@ -1240,6 +1336,7 @@ vtkImageData* vtkPTVolumeMapper::GetLastVolumeImage()
 void vtkPTVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   Internals& impl = *this->Impl;
+  impl.LastDrawnValid = false; // the render target's image goes
   impl.Classic.ReleaseGraphicsResources(window);
   impl.Exact.ReleaseGraphicsResources(window);
   impl.ABuffer.ReleaseGraphicsResources();

@@ -401,6 +401,24 @@ public:
   vtkBooleanMacro(SynchronizeTiming, bool);
 
   /**
+   * When on (the default), a Render whose image cannot differ from the last
+   * one drawn composites that frame's float image over the window again
+   * instead of sorting and drawing the cells: the same renderer, camera,
+   * viewport, input, volume (matrix, visibility), volume property and its
+   * transfer functions, lights and mapper settings, the frame at full
+   * resolution (image sample distance 1), no opaque geometry in the
+   * renderer (its depth may have changed) and CaptureVolumeImage off. A
+   * window redrawn for another reason (an overlay, a widget, a GUI
+   * repaint, another renderer) then costs one full-screen pass.
+   * GetLastImageReused says whether the last Render did; its stage times
+   * are then 0.
+   */
+  vtkSetMacro(ReuseUnchangedImages, bool);
+  vtkGetMacro(ReuseUnchangedImages, bool);
+  vtkBooleanMacro(ReuseUnchangedImages, bool);
+  bool GetLastImageReused() const { return this->LastImageReused; }
+
+  /**
    * When on, every Render reads the volume's own float image back from the
    * GPU after drawing it, for GetLastVolumeImage (off by default: the
    * readback stalls the pipeline and copies width x height x 16 bytes).
@@ -541,6 +559,8 @@ protected:
   bool CellScalarsToPoints = false;
   bool SynchronizeTiming = false;
   bool CaptureVolumeImage = false;
+  bool ReuseUnchangedImages = true;
+  bool LastImageReused = false;
   int Ordering = ORDERING_AUTOMATIC;
   int LastOrderingUsed = ORDERING_MPVO;
   vtkIdType LastNumberOfCellsInCycles = 0;

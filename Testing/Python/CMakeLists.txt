@@ -106,3 +106,13 @@ add_test(NAME PythonPTGridBarsExample
 set_tests_properties(PythonPTGridBarsExample PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "wrote .*grid-bars-example.png: 71680 tetrahedra, 2 grid bar planes per axis")
+
+# Frames whose image cannot change (ReuseUnchangedImages, issue #11 item 3):
+# nothing changed composites the last float image again, the window bit for
+# bit a mapper's with reuse off; each change the image depends on (camera,
+# transfer function, property, matrix, scalars in place, mapper setting,
+# lights, size, an opaque actor, CaptureVolumeImage) draws it again.
+add_test(NAME PythonPTReuse
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTReuse.py")
+set_tests_properties(PythonPTReuse PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)

@@ -13,7 +13,9 @@
 // - the order-independent A-buffer aborted after its first batch does not
 //   fall back to drawing in cell order;
 // - the next frame draws everything again and gives the full frame's image,
-//   value for value (no state left behind).
+//   value for value (no state left behind);
+// - with ReuseUnchangedImages on, the frame after an aborted one is drawn,
+//   not the aborted image reused, and the frame after that is reused.
 #include "ptBuiltInSceneView.h"
 #include "ptTestSupport.h"
 
@@ -140,6 +142,9 @@ int main()
     vtkPTVolumeMapper* mapper = scene.Mapper;
     mapper->SetMethod(method);
     mapper->SetOrdering(vtkPTVolumeMapper::ORDERING_MPVO);
+    // Every Render below draws (ReuseUnchangedImages would composite the
+    // last image again where nothing changed), but the last block's.
+    mapper->ReuseUnchangedImagesOff();
 
     // The full frame.
     const std::vector<float> full = scene.Render();
@@ -182,6 +187,21 @@ int main()
       name + " after the aborts: all triangles drawn");
     Check(scene.BatchProgress() == expectedProgress, name + " after the aborts: same progress");
     Check(again == full, name + " after the aborts: the full frame's image");
+
+    // With ReuseUnchangedImages on, an aborted frame is never reused: the
+    // next frame, nothing changed, draws everything, and the one after it
+    // composites that image again.
+    mapper->ReuseUnchangedImagesOn();
+    scene.Renderer->GetActiveCamera()->Azimuth(1.0);
+    scene.RenderAbortingAfterABatch([&]() { mapper->AbortExecuteOn(); });
+    CheckStoppedAfterFirstBatch(scene, fullTriangles, name + " reuse on, AbortExecute");
+    const std::vector<float> redrawn = scene.Render();
+    Check(!mapper->GetLastImageReused() && scene.BatchProgress() == expectedProgress,
+      name + " reuse on, after the aborted frame: drawn again, every batch");
+    const std::vector<float> reused = scene.Render();
+    Check(mapper->GetLastImageReused() && reused == redrawn && redrawn != background,
+      name + " reuse on, nothing changed: the drawn image composited again");
+    scene.Renderer->GetActiveCamera()->Azimuth(-1.0);
   }
   return pttest::ExitCode();
 }
