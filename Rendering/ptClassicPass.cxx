@@ -33,13 +33,17 @@ namespace
 {
 // One vertex of the triangle buffer: NDC position, colour, opacity.
 constexpr int FloatsPerVertex = 7;
-// Each tetrahedron owns 5 vertices (its 4 corners and the thick vertex) and
-// 4 triangle slots; unused slots are collapsed onto one vertex.
+// Shaded, each tetrahedron owns 5 vertices (its 4 corners and the thick
+// vertex); unshaded only its thick vertex, the corners being the points'
+// vertices. Up to 4 triangles.
 constexpr int VerticesPerTetrahedron = 5;
 constexpr int IndicesPerTetrahedron = 12;
 // Checked frames only (ptOrderCheck.h): per vertex the cell's front and back
-// depth, 2 floats, 40 bytes a cell more.
+// depth, 2 floats.
 constexpr int DepthFloatsPerVertex = 2;
+// The cells a thread takes at a time; each chunk's triangles go to its own
+// stretch of the index buffer, uploaded in order.
+constexpr vtkIdType CellsPerChunk = 4096;
 }
 
 ClassicPass::ClassicPass() = default;
@@ -64,13 +68,36 @@ void ClassicPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
   frame.Camera->GetPosition(this->CameraPosition);
   frame.Camera->GetDirectionOfProjection(this->ViewDirection);
   this->Parallel = parallel;
+  // Unshaded, the corners' vertices are the points' (see the header); the
+  // indices are 32-bit.
+  this->NumberOfPoints = numPoints;
+  this->SharedCorners = !frame.Shading.Enabled &&
+    numPoints + CellPass::CellsPerBatch <= static_cast<vtkIdType>(UINT32_MAX);
+  const bool shared = this->SharedCorners;
+  this->PointVertices.resize(shared ? FloatsPerVertex * static_cast<std::size_t>(numPoints) : 0);
+  this->PointsUploaded = false;
+  this->PointFrontBackUploaded = false;
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const double w = view.Project(&mesh.World[3 * i], &this->NDC[3 * i]);
+      double* ndc = &this->NDC[3 * i];
+      const double w = view.Project(&mesh.World[3 * i], ndc);
       this->InFront[i] = parallel || w > 0.0;
       this->Outcode[i] = view.Outcode(&mesh.World[3 * i]);
       this->Depth[i] = static_cast<float>(this->LinearDepth(&mesh.World[3 * i]));
+      if (shared)
+      {
+        // A corner: on the outline, zero thickness, opacity 0, the colour
+        // of its own scalar (section 2.6).
+        float* out = &this->PointVertices[FloatsPerVertex * static_cast<std::size_t>(i)];
+        out[0] = static_cast<float>(ndc[0]);
+        out[1] = static_cast<float>(ndc[1]);
+        out[2] = static_cast<float>(ndc[2]);
+        out[3] = mesh.PointColor[3 * i + 0];
+        out[4] = mesh.PointColor[3 * i + 1];
+        out[5] = mesh.PointColor[3 * i + 2];
+        out[6] = 0.0f;
+      }
     }
   });
 }
@@ -99,6 +126,20 @@ vtkShaderProgram* ClassicPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCa
   if (this->Checking)
   {
     program->SetUniformi("parallelProjection", this->Parallel ? 1 : 0);
+    if (this->SharedCorners && !this->PointFrontBackUploaded)
+    {
+      // The corners' depths, per point: silhouette vertices have zero
+      // thickness, front and back alike. Uploaded once a frame (DrawBatch).
+      this->PointFrontBack.resize(
+        DepthFloatsPerVertex * static_cast<std::size_t>(this->NumberOfPoints));
+      vtkSMPTools::For(0, this->NumberOfPoints, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          this->PointFrontBack[2 * i] = this->PointFrontBack[2 * i + 1] =
+            this->ScreenLinear(this->Depth[i]);
+        }
+      });
+    }
   }
   return program;
 }
@@ -113,11 +154,22 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
 {
   const ViewTransform& view = frame.View;
   const double* eye = view.GetEye();
-  const std::size_t batch = static_cast<std::size_t>(last - first);
-  this->Vertices.resize(batch * VerticesPerTetrahedron * FloatsPerVertex);
-  this->Indices.resize(batch * IndicesPerTetrahedron);
+  const vtkIdType batch = last - first;
+  const std::size_t cells = static_cast<std::size_t>(batch);
+  // Vertex numbering (see the header): unshaded, corner v of a cell is its
+  // point's vertex and the cell's thick vertex follows the points';
+  // shaded, the cell's five vertices are its own, from 0.
+  const bool shared = this->SharedCorners;
+  const int cellVertices = shared ? 1 : VerticesPerTetrahedron;
+  const std::uint32_t firstCellVertex =
+    shared ? static_cast<std::uint32_t>(this->NumberOfPoints) : 0u;
+  const int thickSlot = shared ? 0 : ThickVertex; // within the cell's own vertices
+  this->Vertices.resize(cells * cellVertices * FloatsPerVertex);
+  this->Indices.resize(cells * IndicesPerTetrahedron);
+  const vtkIdType numChunks = (batch + CellsPerChunk - 1) / CellsPerChunk;
+  this->ChunkIndices.assign(static_cast<std::size_t>(numChunks), 0);
   const bool checking = this->Checking;
-  this->FrontBack.resize(checking ? batch * VerticesPerTetrahedron * DepthFloatsPerVertex : 0);
+  this->FrontBack.resize(checking ? cells * cellVertices * DepthFloatsPerVertex : 0);
 
   std::atomic<vtkIdType> triangles(0), behindEye(0), degenerate(0), transparent(0), outside(0),
     noPixel(0);
@@ -128,180 +180,206 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   const ShadingModel& shading = frame.Shading;
   const bool shaded = shading.Enabled;
 
-  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType chunkBegin, vtkIdType chunkEnd) {
     vtkIdType localTriangles = 0, localBehind = 0, localDegenerate = 0, localTransparent = 0,
               localOutside = 0, localNoPixel = 0;
     double world[4][3], ndc[4][3], scalar[4];
-    for (vtkIdType slot = begin; slot < end; ++slot)
+    for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
     {
+      const vtkIdType begin = first + chunk * CellsPerChunk;
+      const vtkIdType end = std::min(last, begin + CellsPerChunk);
+      // This chunk's triangles, in order, from the start of its stretch.
+      std::uint32_t* idx = &this->Indices[static_cast<std::size_t>(begin - first) * IndicesPerTetrahedron];
+      std::uint32_t numIndices = 0;
+      for (vtkIdType slot = begin; slot < end; ++slot)
+      {
 #if defined(__GNUC__)
-      // The cells come in visibility order, their points at random in
-      // memory: fetch those of a cell a few slots ahead.
-      if (slot + 16 < end)
-      {
-        __builtin_prefetch(&mesh.TetPoints[4 * order[slot + 16]]);
-      }
+        // The cells come in visibility order, their points at random in
+        // memory: fetch those of a cell a few slots ahead.
+        if (slot + 16 < end)
+        {
+          __builtin_prefetch(&mesh.TetPoints[4 * order[slot + 16]]);
+        }
 #endif
-      const vtkIdType cell = order[slot];
-      const vtkIdType* pts = &mesh.TetPoints[4 * cell];
-      const std::size_t local = static_cast<std::size_t>(slot - first);
-      float* vert = &this->Vertices[local * VerticesPerTetrahedron * FloatsPerVertex];
-      std::uint32_t* idx = &this->Indices[local * IndicesPerTetrahedron];
-      const std::uint32_t base = static_cast<std::uint32_t>(local * VerticesPerTetrahedron);
+        const vtkIdType cell = order[slot];
+        const vtkIdType* pts = &mesh.TetPoints[4 * cell];
+        const std::size_t local = static_cast<std::size_t>(slot - first);
+        float* vert = &this->Vertices[local * cellVertices * FloatsPerVertex];
+        const std::uint32_t ownBase = firstCellVertex + static_cast<std::uint32_t>(local * cellVertices);
 
-      bool inFront = true, beforeNear = true;
-      double pixels[4][2];
-      for (int v = 0; v < 4; ++v)
-      {
-        const vtkIdType p = pts[v];
-        inFront = inFront && this->InFront[p];
-        beforeNear = beforeNear && this->NDC[3 * p + 2] >= -1.0;
-        for (int k = 0; k < 3; ++k)
+        bool inFront = true, beforeNear = true;
+        double pixels[4][2];
+        for (int v = 0; v < 4; ++v)
         {
-          world[v][k] = mesh.World[3 * p + k];
-          ndc[v][k] = this->NDC[3 * p + k];
+          const vtkIdType p = pts[v];
+          inFront = inFront && this->InFront[p];
+          beforeNear = beforeNear && this->NDC[3 * p + 2] >= -1.0;
+          for (int k = 0; k < 3; ++k)
+          {
+            world[v][k] = mesh.World[3 * p + k];
+            ndc[v][k] = this->NDC[3 * p + k];
+          }
+          scalar[v] = mesh.Scalars[p];
+          pixels[v][0] = 0.5 * (ndc[v][0] + 1.0) * width;
+          pixels[v][1] = 0.5 * (ndc[v][1] + 1.0) * height;
         }
-        scalar[v] = mesh.Scalars[p];
-        pixels[v][0] = 0.5 * (ndc[v][0] + 1.0) * width;
-        pixels[v][1] = 0.5 * (ndc[v][1] + 1.0) * height;
-      }
 
-      ProjectedTetrahedron projected;
-      bool drawn = false;
-      if (!mesh.CellVisible[cell])
-      {
-        ++localTransparent;
-      }
-      else if (this->Outcode[pts[0]] & this->Outcode[pts[1]] & this->Outcode[pts[2]] &
-        this->Outcode[pts[3]])
-      {
-        ++localOutside;
-      }
-      else if (!inFront)
-      {
-        ++localBehind;
-      }
-      else if (beforeNear && !BoxCoversPixelCentre(pixels, 4, width, height))
-      {
-        // Its triangles lie within its projected hull, which lights no
-        // pixel (a cell across the near plane is clipped, not culled).
-        ++localNoPixel;
-      }
-      else
-      {
-        // Section 2.2. A near-degenerate case the tolerance cannot place in
-        // one of the five classes is classified again with exact signs.
-        TetraClassification cls = ClassifyTetrahedron(world, eye);
-        if (cls.Class == TetraClass::Degenerate && cls.NumberOfPlus + cls.NumberOfMinus > 0)
+        ProjectedTetrahedron projected;
+        bool drawn = false;
+        if (!mesh.CellVisible[cell])
         {
-          cls = ClassifyTetrahedron(world, eye, 0.0);
+          ++localTransparent;
         }
-        if (!DecomposeTetrahedron(cls, world, ndc, scalar, view, projected))
+        else if (this->Outcode[pts[0]] & this->Outcode[pts[1]] & this->Outcode[pts[2]] &
+          this->Outcode[pts[3]])
         {
-          ++localDegenerate;
+          ++localOutside;
+        }
+        else if (!inFront)
+        {
+          ++localBehind;
+        }
+        else if (beforeNear && !BoxCoversPixelCentre(pixels, 4, width, height))
+        {
+          // Its triangles lie within its projected hull, which lights no
+          // pixel (a cell across the near plane is clipped, not culled).
+          ++localNoPixel;
         }
         else
         {
-          drawn = true;
+          // Section 2.2. A near-degenerate case the tolerance cannot place
+          // in one of the five classes is classified again with exact signs.
+          TetraClassification cls = ClassifyTetrahedron(world, eye);
+          if (cls.Class == TetraClass::Degenerate && cls.NumberOfPlus + cls.NumberOfMinus > 0)
+          {
+            cls = ClassifyTetrahedron(world, eye, 0.0);
+          }
+          if (!DecomposeTetrahedron(cls, world, ndc, scalar, view, projected))
+          {
+            ++localDegenerate;
+          }
+          else
+          {
+            drawn = true;
+          }
         }
-      }
 
-      // Shading: one lighting for the whole cell (its constant gradient,
-      // the ray from the eye to its centroid), the colour's affine map
-      // applied to every vertex's colour (ptShading.h).
-      double shadeScale[3] = { 1.0, 1.0, 1.0 }, shadeOffset[3] = { 0.0, 0.0, 0.0 };
-      if (shaded && drawn)
-      {
-        double gradient[3], ray[3];
-        TetraScalarGradient(world, scalar, gradient);
-        for (int k = 0; k < 3; ++k)
+        // Shading: one lighting for the whole cell (its constant gradient,
+        // the ray from the eye to its centroid), the colour's affine map
+        // applied to every vertex's colour (ptShading.h).
+        double shadeScale[3] = { 1.0, 1.0, 1.0 }, shadeOffset[3] = { 0.0, 0.0, 0.0 };
+        if (shaded && drawn)
         {
-          ray[k] = this->Parallel ? this->ViewDirection[k]
-                                  : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
-              this->CameraPosition[k];
+          double gradient[3], ray[3];
+          TetraScalarGradient(world, scalar, gradient);
+          for (int k = 0; k < 3; ++k)
+          {
+            ray[k] = this->Parallel ? this->ViewDirection[k]
+                                    : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
+                this->CameraPosition[k];
+          }
+          const double length = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
+          for (int k = 0; k < 3 && length > 0.0; ++k)
+          {
+            ray[k] /= length;
+          }
+          shading.Factors(gradient, ray, shadeScale, shadeOffset);
         }
-        const double length = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
-        for (int k = 0; k < 3 && length > 0.0; ++k)
-        {
-          ray[k] /= length;
-        }
-        shading.Factors(gradient, ray, shadeScale, shadeOffset);
-      }
-      auto lit = [&](int k, double c) {
-        return static_cast<float>(shadeScale[k] * c + shadeOffset[k]);
-      };
+        auto lit = [&](int k, double c) {
+          return static_cast<float>(shadeScale[k] * c + shadeOffset[k]);
+        };
 
-      // The four corners: on the outline, zero thickness, opacity 0, the
-      // colour of their own scalar (section 2.6).
-      for (int v = 0; v < 4; ++v)
-      {
-        const vtkIdType p = pts[v];
-        float* out = vert + v * FloatsPerVertex;
-        out[0] = static_cast<float>(ndc[v][0]);
-        out[1] = static_cast<float>(ndc[v][1]);
-        out[2] = static_cast<float>(ndc[v][2]);
-        out[3] = lit(0, mesh.PointColor[3 * p + 0]);
-        out[4] = lit(1, mesh.PointColor[3 * p + 1]);
-        out[5] = lit(2, mesh.PointColor[3 * p + 2]);
-        out[6] = 0.0f;
-      }
-      float* depths =
-        checking ? &this->FrontBack[local * VerticesPerTetrahedron * DepthFloatsPerVertex] : nullptr;
-      if (checking)
-      {
-        // Silhouette vertices: zero thickness, front and back alike.
-        for (int v = 0; v < 4; ++v)
+        float* depths = checking
+          ? &this->FrontBack[local * cellVertices * DepthFloatsPerVertex]
+          : nullptr;
+        if (!shared)
         {
-          depths[2 * v] = depths[2 * v + 1] = this->ScreenLinear(this->Depth[pts[v]]);
+          // The four corners, lit with the cell: on the outline, zero
+          // thickness, opacity 0, the colour of their own scalar (section
+          // 2.6).
+          for (int v = 0; v < 4; ++v)
+          {
+            const vtkIdType p = pts[v];
+            float* out = vert + v * FloatsPerVertex;
+            out[0] = static_cast<float>(ndc[v][0]);
+            out[1] = static_cast<float>(ndc[v][1]);
+            out[2] = static_cast<float>(ndc[v][2]);
+            out[3] = lit(0, mesh.PointColor[3 * p + 0]);
+            out[4] = lit(1, mesh.PointColor[3 * p + 1]);
+            out[5] = lit(2, mesh.PointColor[3 * p + 2]);
+            out[6] = 0.0f;
+          }
+          if (checking)
+          {
+            // Silhouette vertices: zero thickness, front and back alike.
+            for (int v = 0; v < 4; ++v)
+            {
+              depths[2 * v] = depths[2 * v + 1] = this->ScreenLinear(this->Depth[pts[v]]);
+            }
+          }
         }
-        depths[2 * ThickVertex] = depths[2 * ThickVertex + 1] = depths[0];
-      }
 
-      float* thick = vert + ThickVertex * FloatsPerVertex;
-      double alpha = 0.0;
-      if (drawn)
-      {
-        // Section 2.5 at the thick vertex.
-        const double tauFront = tf.Extinction(projected.FrontScalar);
-        const double tauBack = tf.Extinction(projected.BackScalar);
-        alpha = SegmentOpacity(form, projected.Thickness, tauFront, tauBack);
-        double cFront[3], cBack[3], c[3];
-        tf.Color(projected.FrontScalar, cFront);
-        tf.Color(projected.BackScalar, cBack);
-        SegmentColor(cFront, cBack, c);
-        thick[0] = static_cast<float>(projected.ThickNDC[0]);
-        thick[1] = static_cast<float>(projected.ThickNDC[1]);
-        thick[2] = static_cast<float>(projected.ThickNDC[2]);
-        thick[3] = lit(0, c[0]);
-        thick[4] = lit(1, c[1]);
-        thick[5] = lit(2, c[2]);
-        thick[6] = static_cast<float>(alpha);
-        if (checking)
+        float* thick = vert + thickSlot * FloatsPerVertex;
+        double alpha = 0.0;
+        if (drawn)
         {
-          depths[2 * ThickVertex] = this->ScreenLinear(this->LinearDepth(projected.Front));
-          depths[2 * ThickVertex + 1] = this->ScreenLinear(this->LinearDepth(projected.Back));
+          // Section 2.5 at the thick vertex.
+          const double tauFront = tf.Extinction(projected.FrontScalar);
+          const double tauBack = tf.Extinction(projected.BackScalar);
+          alpha = SegmentOpacity(form, projected.Thickness, tauFront, tauBack);
+          double cFront[3], cBack[3], c[3];
+          tf.Color(projected.FrontScalar, cFront);
+          tf.Color(projected.BackScalar, cBack);
+          SegmentColor(cFront, cBack, c);
+          thick[0] = static_cast<float>(projected.ThickNDC[0]);
+          thick[1] = static_cast<float>(projected.ThickNDC[1]);
+          thick[2] = static_cast<float>(projected.ThickNDC[2]);
+          thick[3] = lit(0, c[0]);
+          thick[4] = lit(1, c[1]);
+          thick[5] = lit(2, c[2]);
+          thick[6] = static_cast<float>(alpha);
+          if (checking)
+          {
+            depths[2 * thickSlot] = this->ScreenLinear(this->LinearDepth(projected.Front));
+            depths[2 * thickSlot + 1] = this->ScreenLinear(this->LinearDepth(projected.Back));
+          }
+          if (!(alpha > 0.0))
+          {
+            // Opacity is zero at every vertex: the cell cannot change the image.
+            ++localTransparent;
+            drawn = false;
+          }
         }
-        if (!(alpha > 0.0))
+        else
         {
-          // Opacity is zero at every vertex: the cell cannot change the image.
-          ++localTransparent;
-          drawn = false;
+          std::fill(thick, thick + FloatsPerVertex, 0.0f);
+          if (checking)
+          {
+            depths[2 * thickSlot] = depths[2 * thickSlot + 1] = 0.0f;
+          }
         }
-      }
-      else
-      {
-        std::fill(thick, thick + FloatsPerVertex, 0.0f);
-      }
 
-      const int numTriangles = drawn ? projected.NumberOfTriangles : 0;
-      for (int t = 0; t < 4; ++t)
-      {
-        for (int k = 0; k < 3; ++k)
+        // The cell's triangles, appended in order (Triangles index 0-3 the
+        // corners, ThickVertex the thick vertex).
+        if (drawn)
         {
-          idx[3 * t + k] = base + (t < numTriangles ? projected.Triangles[t][k] : 0);
+          std::uint32_t vertexIndex[VerticesPerTetrahedron];
+          for (int v = 0; v < 4; ++v)
+          {
+            vertexIndex[v] = shared ? static_cast<std::uint32_t>(pts[v]) : ownBase + v;
+          }
+          vertexIndex[ThickVertex] = ownBase + thickSlot;
+          for (int t = 0; t < projected.NumberOfTriangles; ++t)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              idx[numIndices++] = vertexIndex[projected.Triangles[t][k]];
+            }
+          }
+          localTriangles += projected.NumberOfTriangles;
         }
       }
-      localTriangles += numTriangles;
+      this->ChunkIndices[static_cast<std::size_t>(chunk)] = numIndices;
     }
     triangles += localTriangles;
     behindEye += localBehind;
@@ -311,23 +389,11 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
     noPixel += localNoPixel;
   });
 
-  // Keep only the triangles that exist, in order: empty slots cost the
-  // rasterizer triangle setup even though they cover no pixel.
-  std::size_t kept = 0;
-  std::uint32_t* indices = this->Indices.data();
-  const std::size_t numSlots = this->Indices.size() / 3;
-  for (std::size_t t = 0; t < numSlots; ++t)
+  this->IndexCount = 0;
+  for (const std::uint32_t n : this->ChunkIndices)
   {
-    const std::uint32_t* tri = indices + 3 * t;
-    if (tri[0] != tri[1] || tri[1] != tri[2])
-    {
-      std::uint32_t* out = indices + 3 * kept++;
-      out[0] = tri[0];
-      out[1] = tri[1];
-      out[2] = tri[2];
-    }
+    this->IndexCount += n;
   }
-  this->Indices.resize(3 * kept);
 
   CellCounts& counts = frame.Counts;
   counts.TrianglesDrawn += triangles;
@@ -336,7 +402,7 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   counts.Degenerate += degenerate;
   counts.Transparent += transparent;
   counts.NoPixelCentre += noPixel;
-  return !this->Indices.empty();
+  return this->IndexCount > 0;
 }
 
 // Linear depth of a world point: along the view direction from the camera.
@@ -355,25 +421,94 @@ float ClassicPass::ScreenLinear(double depth) const
   return static_cast<float>(this->Parallel ? depth : 1.0 / depth);
 }
 
+// Keeps buffer's OpenGL allocation at least `bytes`, growing it (contents
+// lost) when it is smaller: the batches then upload with glBufferSubData
+// into the same allocation, which the driver neither reallocates nor
+// clears.
+bool ClassicPass::Reserve(
+  vtkOpenGLBufferObject* buffer, unsigned int target, std::size_t bytes, std::size_t& capacity)
+{
+  buffer->GenerateBuffer(target == GL_ELEMENT_ARRAY_BUFFER
+      ? vtkOpenGLBufferObject::ElementArrayBuffer
+      : vtkOpenGLBufferObject::ArrayBuffer);
+  buffer->Bind();
+  if (bytes <= capacity)
+  {
+    return false;
+  }
+  glBufferData(target, static_cast<GLsizeiptr>(bytes), nullptr, GL_STREAM_DRAW);
+  capacity = bytes;
+  return true;
+}
+
 // One batch of triangles, uploaded to VBO and IBO (and DepthVBO when
-// checking) and drawn.
+// checking) and drawn. Unshaded, the points' vertices go first, once a
+// frame; the cells' vertices follow them.
 bool ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, vtkObject* owner)
 {
   this->VAO->Bind();
-  const bool uploaded = this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer) &&
-    this->IBO->Upload(this->Indices, vtkOpenGLBufferObject::ElementArrayBuffer) &&
-    (!this->Checking || this->DepthVBO->Upload(this->FrontBack, vtkOpenGLBufferObject::ArrayBuffer));
-  // Upload is false only for a buffer of another type; a failed allocation
-  // shows in OpenGL's error flags (ptGLError.h).
-  if (!uploaded)
+  const std::size_t floatBytes = sizeof(float);
+  const std::size_t pointFloats = this->SharedCorners ? this->PointVertices.size() : 0;
+  const std::size_t pointDepthFloats =
+    this->SharedCorners ? DepthFloatsPerVertex * static_cast<std::size_t>(this->NumberOfPoints) : 0;
+  // Room for a full batch, so that the allocation lasts.
+  const std::size_t batchVertices = static_cast<std::size_t>(CellsPerBatch) *
+    (this->SharedCorners ? 1 : VerticesPerTetrahedron);
+  const std::size_t cellFloats = batchVertices * FloatsPerVertex;
+  const std::size_t depthBytes =
+    (pointDepthFloats + batchVertices * DepthFloatsPerVertex) * floatBytes;
+  const std::size_t indexBytes =
+    static_cast<std::size_t>(CellsPerBatch) * IndicesPerTetrahedron * sizeof(std::uint32_t);
+  const std::size_t totalBytes = (pointFloats + cellFloats) * floatBytes + indexBytes +
+    (this->Checking ? depthBytes : 0);
+
+  // The vertices: the points' part (once a frame), then the batch's cells'.
+  if (Reserve(this->VBO, GL_ARRAY_BUFFER, (pointFloats + cellFloats) * floatBytes, this->VBOCapacity))
   {
-    vtkErrorWithObjectMacro(owner, "Could not upload the classic method's triangles.");
+    this->PointsUploaded = false;
   }
-  if (!uploaded ||
-    !CheckGLErrors(owner, "uploading the classic method's triangles",
-      this->Vertices.size() * sizeof(float) + this->Indices.size() * sizeof(std::uint32_t) +
-        (this->Checking ? this->FrontBack.size() * sizeof(float) : 0)))
+  if (pointFloats > 0 && !this->PointsUploaded)
   {
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(pointFloats * floatBytes),
+      this->PointVertices.data());
+    this->PointsUploaded = true;
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(pointFloats * floatBytes),
+    static_cast<GLsizeiptr>(this->Vertices.size() * floatBytes), this->Vertices.data());
+  if (this->Checking)
+  {
+    if (Reserve(this->DepthVBO, GL_ARRAY_BUFFER, depthBytes, this->DepthCapacity))
+    {
+      this->PointFrontBackUploaded = false;
+    }
+    if (pointDepthFloats > 0 && !this->PointFrontBackUploaded)
+    {
+      glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(pointDepthFloats * floatBytes),
+        this->PointFrontBack.data());
+      this->PointFrontBackUploaded = true;
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(pointDepthFloats * floatBytes),
+      static_cast<GLsizeiptr>(this->FrontBack.size() * floatBytes), this->FrontBack.data());
+  }
+  // The indices: each chunk's triangles, in order.
+  Reserve(this->IBO, GL_ELEMENT_ARRAY_BUFFER, indexBytes, this->IBOCapacity);
+  std::size_t offset = 0;
+  for (std::size_t c = 0; c < this->ChunkIndices.size(); ++c)
+  {
+    const std::size_t n = this->ChunkIndices[c];
+    if (n > 0)
+    {
+      glBufferSubData(GL_ELEMENT_ARRAY_BUFFER,
+        static_cast<GLintptr>(offset * sizeof(std::uint32_t)),
+        static_cast<GLsizeiptr>(n * sizeof(std::uint32_t)),
+        &this->Indices[c * CellsPerChunk * IndicesPerTetrahedron]);
+      offset += n;
+    }
+  }
+  // A failed allocation shows in OpenGL's error flags (ptGLError.h).
+  if (!CheckGLErrors(owner, "uploading the classic method's triangles", totalBytes))
+  {
+    this->VBOCapacity = this->IBOCapacity = this->DepthCapacity = 0;
     this->VAO->Release();
     return false;
   }
@@ -397,7 +532,7 @@ bool ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, v
     abuffer->SetUniforms(program);
   }
   this->IBO->Bind();
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(this->Indices.size()), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(this->IndexCount), GL_UNSIGNED_INT, nullptr);
   this->IBO->Release();
   this->VAO->Release();
   return true;
@@ -410,6 +545,8 @@ void ClassicPass::ReleaseGraphicsResources(vtkWindow*)
   this->DepthVBO->ReleaseGraphicsResources();
   this->VAO->ReleaseGraphicsResources();
   this->AttributesBoundFor = nullptr;
+  this->VBOCapacity = this->IBOCapacity = this->DepthCapacity = 0;
+  this->PointsUploaded = this->PointFrontBackUploaded = false;
 }
 
 } // namespace pt

@@ -10,8 +10,17 @@
  * triangles are in visibility order; DrawBatch uploads and draws them with
  * glsl/ptTrianglesVS.glsl and ptTrianglesFS.glsl, depth tested against the
  * opaque scene. While an order check is begun (ptOrderCheck.h) each vertex
- * also carries the cell's front and back depth there (a second buffer, 40
- * bytes a cell, only in checked drawings). Internal to the mapper.
+ * also carries the cell's front and back depth there (a second buffer, only
+ * in checked drawings). Internal to the mapper.
+ *
+ * The vertex buffer: unshaded, a cell's four corners are the same for every
+ * cell that shares the point (its NDC position, its colour, opacity 0), so
+ * they are made once a frame, per point (ProjectPoints), at the start of
+ * the buffer, and a cell adds only its thick vertex (28 bytes, and 48 bytes
+ * of indices at most); shaded, each cell lights its own corners and owns
+ * five vertices (140 bytes). The same floats reach the rasterizer either
+ * way. The buffers keep their size from batch to batch (sub-data uploads):
+ * the driver neither reallocates nor copies them twice.
  */
 #ifndef ptClassicPass_h
 #define ptClassicPass_h
@@ -51,20 +60,36 @@ private:
   IntegrationForm Form = IntegrationForm::Exponential;
   double LinearDepth(const double world[3]) const;
   float ScreenLinear(double depth) const;
+  // Keeps buffer's allocation at least `bytes` (contents lost when it grows).
+  static bool Reserve(vtkOpenGLBufferObject* buffer, unsigned int target, std::size_t bytes,
+    std::size_t& capacity);
 
   // Per frame, per point (ProjectPoints).
   std::vector<double> NDC;            // view coordinates
   std::vector<unsigned char> InFront; // in front of the eye plane
   std::vector<unsigned char> Outcode; // frustum planes it lies outside of
   std::vector<float> Depth;           // linear depth, for the order check
+  // Unshaded: every point's vertex (NDC, colour, opacity 0), which the
+  // cells' corners index, and its front and back depth when checking.
+  std::vector<float> PointVertices;
+  std::vector<float> PointFrontBack;
+  bool SharedCorners = false; // the cells' corners are PointVertices
+  vtkIdType NumberOfPoints = 0;
+  bool PointsUploaded = false;          // PointVertices in VBO this frame
+  bool PointFrontBackUploaded = false;  // PointFrontBack in DepthVBO this frame
   double CameraPosition[3] = { 0, 0, 0 };
   double ViewDirection[3] = { 0, 0, -1 };
   bool Parallel = false;
   bool Checking = false; // this drawing checks the order (ptOrderCheck.h)
-  // One batch of triangles (CellsPerBatch cells).
-  std::vector<float> Vertices;
+  // One batch of triangles (CellsPerBatch cells), made a chunk of cells at
+  // a time in parallel: chunk c's triangles are the first
+  // ChunkIndices[c] entries of Indices from c * CellsPerChunk * 12 on.
+  std::vector<float> Vertices;  // the cells' own vertices
   std::vector<std::uint32_t> Indices;
-  std::vector<float> FrontBack; // checking: front and back depth per vertex
+  std::vector<std::uint32_t> ChunkIndices;
+  std::size_t IndexCount = 0;   // over the chunks
+  std::vector<float> FrontBack; // checking: front and back depth per cell vertex
+  std::size_t VBOCapacity = 0, IBOCapacity = 0, DepthCapacity = 0; // bytes
 
   vtkNew<vtkOpenGLBufferObject> VBO;
   vtkNew<vtkOpenGLBufferObject> IBO;

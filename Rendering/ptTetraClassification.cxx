@@ -3,6 +3,7 @@
 #include "vtkMath.h"
 
 #include <cmath>
+#include <limits>
 
 namespace pt
 {
@@ -56,17 +57,25 @@ TetraClassification ClassifyTetrahedron(
     vtkMath::Subtract(p[f], q, toOpposite);
     const double fOpposite = vtkMath::Dot(n, toOpposite);
 
-    const double nLen = std::sqrt(vtkMath::Dot(n, n));
-    const double eyeLen = std::sqrt(vtkMath::Dot(toEye, toEye));
-    if (fOpposite == 0.0 || nLen == 0.0)
+    const double nn = vtkMath::Dot(n, n);
+    if (fOpposite == 0.0 || nn == 0.0)
     {
       // Flat tetrahedron: no volume to project.
       out.Class = TetraClass::Degenerate;
       out.NumberOfPlus = out.NumberOfMinus = out.NumberOfZero = 0;
       return out;
     }
+    // '0' when |F(eye)| <= tolerance |n| |eye - q|. Squared first: where
+    // F(eye)^2 exceeds 4 (tolerance |n| |eye - q|)^2 rounding cannot make
+    // the test true, and the two square roots are spared (almost every
+    // face); otherwise, or out of the normal range, the test itself.
+    const double ee = vtkMath::Dot(toEye, toEye);
+    const double lhs = fEye * fEye;
+    const double rhs = tolerance * tolerance * nn * ee;
+    const bool clear = lhs > 4.0 * rhs && rhs >= std::numeric_limits<double>::min() &&
+      lhs <= std::numeric_limits<double>::max();
     signed char mark;
-    if (std::fabs(fEye) <= tolerance * nLen * eyeLen)
+    if (!clear && std::fabs(fEye) <= tolerance * std::sqrt(nn) * std::sqrt(ee))
     {
       mark = 0;
     }
