@@ -343,6 +343,16 @@ void MPVOOrdering::Compute(const double* points, const vtkIdType* tets,
   {
     if (head < this->Tail)
     {
+#if defined(__GNUC__) || defined(__clang__)
+      // The queue's cells lie at random in memory: fetch the faces of one
+      // a few places ahead.
+      if (head + 8 < this->Tail)
+      {
+        const vtkIdType ahead = this->Order[head + 8];
+        __builtin_prefetch(twins + 4 * ahead);
+        __builtin_prefetch(front + ahead);
+      }
+#endif
       this->Relax(this->Order[head++]);
       continue;
     }
@@ -394,7 +404,9 @@ void MPVOOrdering::Relax(vtkIdType c)
     const int k = LowestBit(mask);
     mask &= mask - 1;
     const vtkIdType d = twins[k] >> 2;
-    if (this->Placed[d] || this->Behind[d] <= 0)
+    // A placed cell has no neighbour behind it left (every emission sets
+    // or finds its count at 0), so the count alone says whether d waits.
+    if (this->Behind[d] <= 0)
     {
       continue;
     }
@@ -414,6 +426,10 @@ void MPVOOrdering::Relax(vtkIdType c)
     }
     else if (this->Behind[d] == 0)
     {
+#if defined(__GNUC__) || defined(__clang__)
+      // d is relaxed soon (a bucket is last in first out): fetch its faces.
+      __builtin_prefetch(this->Adjacency->Twin.data() + 4 * d);
+#endif
       if (this->Policy == QueuePolicy::FarthestReady)
       {
         this->PushReady(d);

@@ -59,10 +59,7 @@ void ClassicPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
   const ViewTransform& view = frame.View;
   const double* eye = view.GetEye();
 
-  this->NDC.resize(3 * static_cast<std::size_t>(numPoints));
-  this->InFront.resize(static_cast<std::size_t>(numPoints));
-  this->Outcode.resize(static_cast<std::size_t>(numPoints));
-  this->Depth.resize(static_cast<std::size_t>(numPoints));
+  this->Points.resize(static_cast<std::size_t>(numPoints));
   const bool parallel = eye[3] == 0.0;
   // Linear depth: the distance along the view direction from the camera.
   frame.Camera->GetPosition(this->CameraPosition);
@@ -80,11 +77,15 @@ void ClassicPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      double* ndc = &this->NDC[3 * i];
-      const double w = view.Project(&mesh.World[3 * i], ndc);
-      this->InFront[i] = parallel || w > 0.0;
-      this->Outcode[i] = view.Outcode(&mesh.World[3 * i]);
-      this->Depth[i] = static_cast<float>(this->LinearDepth(&mesh.World[3 * i]));
+      ProjectedPoint& point = this->Points[static_cast<std::size_t>(i)];
+      const double* world = &mesh.World[3 * i];
+      double* ndc = point.NDC;
+      const double w = view.Project(world, ndc);
+      std::copy(world, world + 3, point.World);
+      point.Scalar = mesh.Scalars[i];
+      point.InFront = parallel || w > 0.0;
+      point.Outcode = view.Outcode(world);
+      point.Depth = static_cast<float>(this->LinearDepth(world));
       if (shared)
       {
         // A corner: on the outline, zero thickness, opacity 0, the colour
@@ -136,7 +137,7 @@ vtkShaderProgram* ClassicPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCa
         for (vtkIdType i = begin; i < end; ++i)
         {
           this->PointFrontBack[2 * i] = this->PointFrontBack[2 * i + 1] =
-            this->ScreenLinear(this->Depth[i]);
+            this->ScreenLinear(this->Points[static_cast<std::size_t>(i)].Depth);
         }
       });
     }
@@ -195,10 +196,19 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
       {
 #if defined(__GNUC__)
         // The cells come in visibility order, their points at random in
-        // memory: fetch those of a cell a few slots ahead.
+        // memory: fetch the point ids of a cell 32 slots ahead, and the
+        // points of the one 16 slots ahead.
+        if (slot + 32 < end)
+        {
+          __builtin_prefetch(&mesh.TetPoints[4 * order[slot + 32]]);
+        }
         if (slot + 16 < end)
         {
-          __builtin_prefetch(&mesh.TetPoints[4 * order[slot + 16]]);
+          const vtkIdType* ahead = &mesh.TetPoints[4 * order[slot + 16]];
+          for (int v = 0; v < 4; ++v)
+          {
+            __builtin_prefetch(&this->Points[static_cast<std::size_t>(ahead[v])]);
+          }
         }
 #endif
         const vtkIdType cell = order[slot];
@@ -207,19 +217,23 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         float* vert = &this->Vertices[local * cellVertices * FloatsPerVertex];
         const std::uint32_t ownBase = firstCellVertex + static_cast<std::uint32_t>(local * cellVertices);
 
+        const ProjectedPoint* point[4];
         bool inFront = true, beforeNear = true;
+        unsigned char outcode = 0xff;
         double pixels[4][2];
         for (int v = 0; v < 4; ++v)
         {
-          const vtkIdType p = pts[v];
-          inFront = inFront && this->InFront[p];
-          beforeNear = beforeNear && this->NDC[3 * p + 2] >= -1.0;
+          point[v] = &this->Points[static_cast<std::size_t>(pts[v])];
+          const ProjectedPoint& q = *point[v];
+          inFront = inFront && q.InFront;
+          beforeNear = beforeNear && q.NDC[2] >= -1.0;
+          outcode &= q.Outcode;
           for (int k = 0; k < 3; ++k)
           {
-            world[v][k] = mesh.World[3 * p + k];
-            ndc[v][k] = this->NDC[3 * p + k];
+            world[v][k] = q.World[k];
+            ndc[v][k] = q.NDC[k];
           }
-          scalar[v] = mesh.Scalars[p];
+          scalar[v] = q.Scalar;
           pixels[v][0] = 0.5 * (ndc[v][0] + 1.0) * width;
           pixels[v][1] = 0.5 * (ndc[v][1] + 1.0) * height;
         }
@@ -230,8 +244,7 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         {
           ++localTransparent;
         }
-        else if (this->Outcode[pts[0]] & this->Outcode[pts[1]] & this->Outcode[pts[2]] &
-          this->Outcode[pts[3]])
+        else if (outcode)
         {
           ++localOutside;
         }
@@ -314,7 +327,7 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
             // Silhouette vertices: zero thickness, front and back alike.
             for (int v = 0; v < 4; ++v)
             {
-              depths[2 * v] = depths[2 * v + 1] = this->ScreenLinear(this->Depth[pts[v]]);
+              depths[2 * v] = depths[2 * v + 1] = this->ScreenLinear(point[v]->Depth);
             }
           }
         }

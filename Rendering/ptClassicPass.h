@@ -64,11 +64,19 @@ private:
   static bool Reserve(vtkOpenGLBufferObject* buffer, unsigned int target, std::size_t bytes,
     std::size_t& capacity);
 
-  // Per frame, per point (ProjectPoints).
-  std::vector<double> NDC;            // view coordinates
-  std::vector<unsigned char> InFront; // in front of the eye plane
-  std::vector<unsigned char> Outcode; // frustum planes it lies outside of
-  std::vector<float> Depth;           // linear depth, for the order check
+  // Per frame, per point (ProjectPoints): all that a cell reads of its
+  // points, in one 64-byte record, one cache line (the cells come in
+  // visibility order, their points at random in memory).
+  struct alignas(64) ProjectedPoint
+  {
+    double NDC[3];         // view coordinates
+    double World[3];       // the mesh's
+    double Scalar;         // the mesh's
+    float Depth;           // linear depth, for the order check
+    unsigned char InFront; // in front of the eye plane
+    unsigned char Outcode; // frustum planes it lies outside of
+  };
+  std::vector<ProjectedPoint> Points;
   // Unshaded: every point's vertex (NDC, colour, opacity 0), which the
   // cells' corners index, and its front and back depth when checking.
   std::vector<float> PointVertices;
