@@ -181,8 +181,20 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     {
       std::copy(&mesh.World[3 * pts[v]], &mesh.World[3 * pts[v]] + 3, world[v]);
     }
-    const TetraClassification cls = ClassifyTetrahedron(world, eye);
-    if (cls.NumberOfPlus + cls.NumberOfMinus + cls.NumberOfZero == 0)
+    // A covering polygon needs only to know that the cell is not flat;
+    // the back faces need the classification's marks.
+    TetraClassification cls;
+    bool flat;
+    if (coverable)
+    {
+      flat = IsFlatTetrahedron(world);
+    }
+    else
+    {
+      cls = ClassifyTetrahedron(world, eye);
+      flat = cls.NumberOfPlus + cls.NumberOfMinus + cls.NumberOfZero == 0;
+    }
+    if (flat)
     {
       skip = FLAT_CELL;
       return 0;
@@ -244,8 +256,8 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
   // One pass over the cells: the batch's slots in chunks, each chunk's
   // primitives appended to its own buffer (in parallel), the buffers
   // concatenated in chunk order as DrawBatch uploads them, so that the
-  // output stays in visibility order. Reading a cell's points in visibility order is a random access:
-  // the cells a few slots ahead are prefetched.
+  // output stays in visibility order. Reading a cell's points in visibility
+  // order is a random access: the cells a few slots ahead are prefetched.
   const vtkIdType batch = last - first;
   constexpr vtkIdType CellsPerChunk = 4096;
   constexpr vtkIdType PrefetchAhead = 16;
@@ -262,14 +274,27 @@ bool ExactPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType fi
     {
       std::vector<float>& out = this->ChunkVertices[static_cast<std::size_t>(chunk)];
       out.clear();
+      out.reserve(static_cast<std::size_t>(CellsPerChunk) * 12 * ExactVertexFloats);
       const vtkIdType begin = first + chunk * CellsPerChunk;
       const vtkIdType end = std::min(last, begin + CellsPerChunk);
       for (vtkIdType slot = begin; slot < end; ++slot)
       {
 #if defined(__GNUC__)
+        if (slot + 2 * PrefetchAhead < end)
+        {
+          __builtin_prefetch(&mesh.TetPoints[4 * frame.Order[slot + 2 * PrefetchAhead]]);
+        }
         if (slot + PrefetchAhead < end)
         {
-          __builtin_prefetch(&mesh.TetPoints[4 * frame.Order[slot + PrefetchAhead]]);
+          // The points of the cell PrefetchAhead slots on, whose ids came
+          // in PrefetchAhead slots ago.
+          const vtkIdType* ahead = &mesh.TetPoints[4 * frame.Order[slot + PrefetchAhead]];
+          for (int v = 0; v < 4; ++v)
+          {
+            __builtin_prefetch(&this->Pixel[2 * ahead[v]]);
+            __builtin_prefetch(&mesh.World[3 * ahead[v]]);
+            __builtin_prefetch(&this->Outcode[ahead[v]]);
+          }
         }
 #endif
         int skip;

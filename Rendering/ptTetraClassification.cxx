@@ -117,4 +117,22 @@ TetraClassification ClassifyTetrahedron(
   return out;
 }
 
+bool IsFlatTetrahedron(const double p[4][3])
+{
+  for (int f = 0; f < 4; ++f)
+  {
+    const double* q = p[TetraFaceVertices[f][0]];
+    double e1[3], e2[3], n[3], toOpposite[3];
+    vtkMath::Subtract(p[TetraFaceVertices[f][1]], q, e1);
+    vtkMath::Subtract(p[TetraFaceVertices[f][2]], q, e2);
+    vtkMath::Cross(e1, e2, n);
+    vtkMath::Subtract(p[f], q, toOpposite);
+    if (vtkMath::Dot(n, toOpposite) == 0.0 || vtkMath::Dot(n, n) == 0.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace pt

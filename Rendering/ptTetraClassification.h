@@ -70,6 +70,14 @@ constexpr double DefaultClassificationTolerance = 1e-10;
 VTKPTRENDERING_EXPORT TetraClassification ClassifyTetrahedron(const double p[4][3],
   const double eye[4], double tolerance = DefaultClassificationTolerance);
 
+/**
+ * Whether ClassifyTetrahedron finds p flat (a face's plane holds the
+ * opposite vertex, or a face has no area): then it marks no face and p has
+ * no volume to project. The same arithmetic, without the eye: for callers
+ * that need only this answer.
+ */
+VTKPTRENDERING_EXPORT bool IsFlatTetrahedron(const double p[4][3]);
+
 } // namespace pt
 
 #endif

@@ -3,6 +3,8 @@
 #include "ptTestUtilities.h"
 #include "ptTetraClassification.h"
 
+#include <cmath>
+#include <random>
 #include <string>
 
 using pt::TetraClass;
@@ -38,6 +40,116 @@ void Expect(const double p[4][3], const double eye[4], TetraClass cls, const cha
     std::printf("ok: eye (%g, %g, %g, %g) -> class %s '%s'\n", eye[0], eye[1], eye[2], eye[3],
       pt::TetraClassName(c.Class), marks);
   }
+}
+// The '0' test as the header states it, |F(eye)| <= tolerance |n| |eye - q|,
+// evaluated directly: the mark of face f, or 2 for a flat tetrahedron.
+int DirectMark(const double p[4][3], const double eye[4], int f, double tolerance)
+{
+  const double* q = p[pt::TetraFaceVertices[f][0]];
+  const double* a = p[pt::TetraFaceVertices[f][1]];
+  const double* b = p[pt::TetraFaceVertices[f][2]];
+  const double e1[3] = { a[0] - q[0], a[1] - q[1], a[2] - q[2] };
+  const double e2[3] = { b[0] - q[0], b[1] - q[1], b[2] - q[2] };
+  const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+    e1[0] * e2[1] - e1[1] * e2[0] };
+  double toEye[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    toEye[k] = eye[3] != 0.0 ? eye[k] - q[k] : eye[k];
+  }
+  const double fEye = n[0] * toEye[0] + n[1] * toEye[1] + n[2] * toEye[2];
+  const double fOpposite =
+    n[0] * (p[f][0] - q[0]) + n[1] * (p[f][1] - q[1]) + n[2] * (p[f][2] - q[2]);
+  const double nLen = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const double eyeLen = std::sqrt(toEye[0] * toEye[0] + toEye[1] * toEye[1] + toEye[2] * toEye[2]);
+  if (fOpposite == 0.0 || nLen == 0.0)
+  {
+    return 2;
+  }
+  if (std::fabs(fEye) <= tolerance * nLen * eyeLen)
+  {
+    return 0;
+  }
+  return ((fEye > 0) == (fOpposite > 0)) ? -1 : +1;
+}
+
+// Random tetrahedra seen from eyes placed on a face's plane and moved off it
+// by multiples of the tolerance's threshold (0 to 4 times, either side),
+// where the classification decides '0' or not: every mark is the direct
+// test's, and IsFlatTetrahedron says flat exactly when no face is marked.
+void CheckMarksNearTheThreshold()
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double tolerance = pt::DefaultClassificationTolerance;
+  int checked = 0, zeros = 0, mismatches = 0;
+  for (int trial = 0; trial < 4000; ++trial)
+  {
+    double p[4][3];
+    for (int v = 0; v < 4; ++v)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        p[v][k] = unit(random) * (trial % 3 == 0 ? 1e-4 : 1.0);
+      }
+    }
+    if (trial % 50 == 0)
+    {
+      std::copy(p[0], p[0] + 3, p[1]); // two vertices at one point: flat
+    }
+    // An eye in the plane of face f, then moved along its normal.
+    const int f = trial % 4;
+    const double* q = p[pt::TetraFaceVertices[f][0]];
+    const double* a = p[pt::TetraFaceVertices[f][1]];
+    const double* b = p[pt::TetraFaceVertices[f][2]];
+    const double s = 3.0 * unit(random), t = 3.0 * unit(random);
+    double eye[4] = { 0, 0, 0, 1 };
+    for (int k = 0; k < 3; ++k)
+    {
+      eye[k] = q[k] + s * (a[k] - q[k]) + t * (b[k] - q[k]);
+    }
+    const double e1[3] = { a[0] - q[0], a[1] - q[1], a[2] - q[2] };
+    const double e2[3] = { b[0] - q[0], b[1] - q[1], b[2] - q[2] };
+    double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+      e1[0] * e2[1] - e1[1] * e2[0] };
+    const double nLen = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double dist = std::sqrt((eye[0] - q[0]) * (eye[0] - q[0]) +
+      (eye[1] - q[1]) * (eye[1] - q[1]) + (eye[2] - q[2]) * (eye[2] - q[2]));
+    const double offset = (trial % 17) / 4.0 * (trial % 2 ? 1.0 : -1.0) * tolerance * dist;
+    for (int k = 0; k < 3 && nLen > 0.0; ++k)
+    {
+      eye[k] += offset * n[k] / nLen;
+    }
+    if (trial % 7 == 0)
+    {
+      eye[3] = 0.0; // parallel projection: the direction itself
+      for (int k = 0; k < 3; ++k)
+      {
+        eye[k] = s * e1[k] + t * e2[k] + (nLen > 0.0 ? offset * n[k] / nLen : 0.0);
+      }
+    }
+    const pt::TetraClassification c = pt::ClassifyTetrahedron(p, eye);
+    bool flat = false;
+    for (int g = 0; g < 4; ++g)
+    {
+      const int direct = DirectMark(p, eye, g, tolerance);
+      if (direct == 2)
+      {
+        flat = true;
+        break;
+      }
+      zeros += direct == 0;
+      ++checked;
+      mismatches += c.Face[g] != direct;
+    }
+    const bool noMarks = c.NumberOfPlus + c.NumberOfMinus + c.NumberOfZero == 0;
+    mismatches += flat && !noMarks;
+    mismatches += pt::IsFlatTetrahedron(p) != noMarks;
+  }
+  std::printf("%d face marks checked near the threshold (%d '0'): %d differ\n", checked, zeros,
+    mismatches);
+  PT_CHECK(mismatches == 0);
+  PT_CHECK(zeros > 0 && zeros < checked);
 }
 } // namespace
 
@@ -92,6 +204,10 @@ int main()
   PT_CHECK(pt::ClassifyTetrahedron(flipped, eye1a).Class == TetraClass::Class1a);
   PT_CHECK(pt::ClassifyTetrahedron(flipped, eye1b).Class == TetraClass::Class1b);
   PT_CHECK(pt::ClassifyTetrahedron(flipped, eye4).Class == TetraClass::Class4);
+
+  // The fast test of the '0' mark gives the direct test's answer.
+  CheckMarksNearTheThreshold();
+  PT_CHECK(pt::IsFlatTetrahedron(flat) && !pt::IsFlatTetrahedron(Unit));
 
   return pttest::Finish("TestTetraClassification");
 }
