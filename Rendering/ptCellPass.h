@@ -74,9 +74,9 @@ public:
   /**
    * Both methods make and draw the cells' primitives in batches of this
    * many cells (in visibility order), so that the per-frame buffers stay
-   * the same size whatever the mesh's: classic 188 bytes a cell, 49 MB a
-   * batch, exact about half that, and as much again in the OpenGL driver's
-   * copy.
+   * the same size whatever the mesh's: classic 76 bytes a cell unshaded
+   * (188 shaded; README, "Memory per cell"), 20 MB a batch, exact up to
+   * 240, and as much again in the OpenGL driver's copy.
    */
   static constexpr vtkIdType CellsPerBatch = 1 << 18;
 };

@@ -44,6 +44,46 @@ constexpr int DepthFloatsPerVertex = 2;
 // The cells a thread takes at a time; each chunk's triangles go to its own
 // stretch of the index buffer, uploaded in order.
 constexpr vtkIdType CellsPerChunk = 4096;
+
+// Keeps buffer's OpenGL allocation at least `bytes`, growing it (contents
+// lost: true) when it is smaller; binds it. The batches then upload with
+// glBufferSubData into the same allocation, which the driver neither
+// reallocates nor clears.
+bool Reserve(
+  vtkOpenGLBufferObject* buffer, GLenum target, std::size_t bytes, std::size_t& capacity)
+{
+  buffer->GenerateBuffer(target == GL_ELEMENT_ARRAY_BUFFER
+      ? vtkOpenGLBufferObject::ElementArrayBuffer
+      : vtkOpenGLBufferObject::ArrayBuffer);
+  buffer->Bind();
+  if (bytes <= capacity)
+  {
+    return false;
+  }
+  glBufferData(target, static_cast<GLsizeiptr>(bytes), nullptr, GL_STREAM_DRAW);
+  capacity = bytes;
+  return true;
+}
+
+// A vertex attribute buffer of `bytes`: the points' floats first, sent
+// when not yet `pointsUploaded` this frame, then the batch's cells' floats.
+void UploadVertexBuffer(vtkOpenGLBufferObject* buffer, std::size_t bytes, std::size_t& capacity,
+  const std::vector<float>& points, std::size_t pointFloats, bool& pointsUploaded,
+  const std::vector<float>& cells)
+{
+  if (Reserve(buffer, GL_ARRAY_BUFFER, bytes, capacity))
+  {
+    pointsUploaded = false;
+  }
+  if (pointFloats > 0 && !pointsUploaded)
+  {
+    glBufferSubData(
+      GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(pointFloats * sizeof(float)), points.data());
+    pointsUploaded = true;
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(pointFloats * sizeof(float)),
+    static_cast<GLsizeiptr>(cells.size() * sizeof(float)), cells.data());
+}
 }
 
 ClassicPass::ClassicPass() = default;
@@ -190,7 +230,8 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
       const vtkIdType begin = first + chunk * CellsPerChunk;
       const vtkIdType end = std::min(last, begin + CellsPerChunk);
       // This chunk's triangles, in order, from the start of its stretch.
-      std::uint32_t* idx = &this->Indices[static_cast<std::size_t>(begin - first) * IndicesPerTetrahedron];
+      std::uint32_t* idx =
+        &this->Indices[static_cast<std::size_t>(begin - first) * IndicesPerTetrahedron];
       std::uint32_t numIndices = 0;
       for (vtkIdType slot = begin; slot < end; ++slot)
       {
@@ -215,7 +256,8 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         const vtkIdType* pts = &mesh.TetPoints[4 * cell];
         const std::size_t local = static_cast<std::size_t>(slot - first);
         float* vert = &this->Vertices[local * cellVertices * FloatsPerVertex];
-        const std::uint32_t ownBase = firstCellVertex + static_cast<std::uint32_t>(local * cellVertices);
+        const std::uint32_t ownBase =
+          firstCellVertex + static_cast<std::uint32_t>(local * cellVertices);
 
         const ProjectedPoint* point[4];
         bool inFront = true, beforeNear = true;
@@ -287,8 +329,9 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
           TetraScalarGradient(world, scalar, gradient);
           for (int k = 0; k < 3; ++k)
           {
-            ray[k] = this->Parallel ? this->ViewDirection[k]
-                                    : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
+            ray[k] = this->Parallel
+              ? this->ViewDirection[k]
+              : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
                 this->CameraPosition[k];
           }
           const double length = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
@@ -434,26 +477,6 @@ float ClassicPass::ScreenLinear(double depth) const
   return static_cast<float>(this->Parallel ? depth : 1.0 / depth);
 }
 
-// Keeps buffer's OpenGL allocation at least `bytes`, growing it (contents
-// lost) when it is smaller: the batches then upload with glBufferSubData
-// into the same allocation, which the driver neither reallocates nor
-// clears.
-bool ClassicPass::Reserve(
-  vtkOpenGLBufferObject* buffer, unsigned int target, std::size_t bytes, std::size_t& capacity)
-{
-  buffer->GenerateBuffer(target == GL_ELEMENT_ARRAY_BUFFER
-      ? vtkOpenGLBufferObject::ElementArrayBuffer
-      : vtkOpenGLBufferObject::ArrayBuffer);
-  buffer->Bind();
-  if (bytes <= capacity)
-  {
-    return false;
-  }
-  glBufferData(target, static_cast<GLsizeiptr>(bytes), nullptr, GL_STREAM_DRAW);
-  capacity = bytes;
-  return true;
-}
-
 // One batch of triangles, uploaded to VBO and IBO (and DepthVBO when
 // checking) and drawn. Unshaded, the points' vertices go first, once a
 // frame; the cells' vertices follow them.
@@ -476,32 +499,12 @@ bool ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, v
     (this->Checking ? depthBytes : 0);
 
   // The vertices: the points' part (once a frame), then the batch's cells'.
-  if (Reserve(this->VBO, GL_ARRAY_BUFFER, (pointFloats + cellFloats) * floatBytes, this->VBOCapacity))
-  {
-    this->PointsUploaded = false;
-  }
-  if (pointFloats > 0 && !this->PointsUploaded)
-  {
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(pointFloats * floatBytes),
-      this->PointVertices.data());
-    this->PointsUploaded = true;
-  }
-  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(pointFloats * floatBytes),
-    static_cast<GLsizeiptr>(this->Vertices.size() * floatBytes), this->Vertices.data());
+  UploadVertexBuffer(this->VBO, (pointFloats + cellFloats) * floatBytes, this->VBOCapacity,
+    this->PointVertices, pointFloats, this->PointsUploaded, this->Vertices);
   if (this->Checking)
   {
-    if (Reserve(this->DepthVBO, GL_ARRAY_BUFFER, depthBytes, this->DepthCapacity))
-    {
-      this->PointFrontBackUploaded = false;
-    }
-    if (pointDepthFloats > 0 && !this->PointFrontBackUploaded)
-    {
-      glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(pointDepthFloats * floatBytes),
-        this->PointFrontBack.data());
-      this->PointFrontBackUploaded = true;
-    }
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(pointDepthFloats * floatBytes),
-      static_cast<GLsizeiptr>(this->FrontBack.size() * floatBytes), this->FrontBack.data());
+    UploadVertexBuffer(this->DepthVBO, depthBytes, this->DepthCapacity, this->PointFrontBack,
+      pointDepthFloats, this->PointFrontBackUploaded, this->FrontBack);
   }
   // The indices: each chunk's triangles, in order.
   Reserve(this->IBO, GL_ELEMENT_ARRAY_BUFFER, indexBytes, this->IBOCapacity);

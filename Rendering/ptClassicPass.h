@@ -60,9 +60,6 @@ private:
   IntegrationForm Form = IntegrationForm::Exponential;
   double LinearDepth(const double world[3]) const;
   float ScreenLinear(double depth) const;
-  // Keeps buffer's allocation at least `bytes` (contents lost when it grows).
-  static bool Reserve(vtkOpenGLBufferObject* buffer, unsigned int target, std::size_t bytes,
-    std::size_t& capacity);
 
   // Per frame, per point (ProjectPoints): all that a cell reads of its
   // points, in one 64-byte record, one cache line (the cells come in
