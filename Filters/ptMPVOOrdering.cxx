@@ -200,6 +200,17 @@ void MPVOOrdering::Compute(const double* points, const vtkIdType* tets,
     vtkIdType localEdgeOn = 0;
     for (vtkIdType c = begin; c < end; ++c)
     {
+#if defined(__GNUC__) || defined(__clang__)
+      // The cells in id order, their points at random: fetch those of a
+      // cell a few ids ahead.
+      if (c + 8 < end)
+      {
+        for (int v = 0; v < 4; ++v)
+        {
+          __builtin_prefetch(points + 3 * tets[4 * (c + 8) + v]);
+        }
+      }
+#endif
       const vtkIdType* tet = tets + 4 * c;
       const double* p[4] = { points + 3 * tet[0], points + 3 * tet[1], points + 3 * tet[2],
         points + 3 * tet[3] };
@@ -290,6 +301,15 @@ void MPVOOrdering::Compute(const double* points, const vtkIdType* tets,
     vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType c = begin; c < end; ++c)
       {
+#if defined(__GNUC__) || defined(__clang__)
+        if (c + 8 < end)
+        {
+          for (int v = 0; v < 4; ++v)
+          {
+            __builtin_prefetch(points + 3 * tets[4 * (c + 8) + v]);
+          }
+        }
+#endif
         keys[c] = this->CellKey(c);
       }
     });
