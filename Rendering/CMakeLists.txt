@@ -10,6 +10,7 @@ set(classes
 set(sources
   ptCamera.cxx
   ptCoveringPolygon.cxx
+  ptIsosurfaces.cxx
   ptPixelCentres.cxx
   ptRayIntegration.cxx
   ptReferenceRenderer.cxx
@@ -22,6 +23,7 @@ set(sources
 set(headers
   ptCamera.h
   ptCoveringPolygon.h
+  ptIsosurfaces.h
   ptPixelCentres.h
   ptRayIntegration.h
   ptReferenceRenderer.h

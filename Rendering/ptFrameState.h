@@ -13,6 +13,7 @@
 #ifndef ptFrameState_h
 #define ptFrameState_h
 
+#include "ptIsosurfaces.h"
 #include "ptShading.h"
 #include "ptViewTransform.h"
 
@@ -80,6 +81,9 @@ struct FrameState
   /// Shading (vtkVolumeProperty::GetShade) with the renderer's lights, in
   /// world coordinates (ptShading.h); off unless the mapper sets it.
   ShadingModel Shading;
+  /// Embedded isosurfaces (ptIsosurfaces.h), sorted by value, only those
+  /// the mesh's scalar range can cross; none unless the mapper sets them.
+  std::vector<Isosurface> Isosurfaces;
 
   /// Counts of the last drawing of the cells (each drawing starts again).
   CellCounts Counts;

@@ -371,6 +371,7 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
 struct Segment
 {
   double T0, T1, S0, S1;
+  double Snap; // within it of an isovalue an end is on it (IsosurfaceCrossings)
   const double* Gradient; // the cell's (PreparedTet), for shading
   bool operator<(const Segment& o) const { return this->T0 < o.T0 || (this->T0 == o.T0 && this->T1 < o.T1); }
 };
@@ -413,14 +414,75 @@ inline bool Intersect(const PreparedTet& tet, const double A[4], const double B[
   seg.Gradient = tet.Gradient;
   seg.S0 = std::min(std::max(s0, tet.SMin), tet.SMax);
   seg.S1 = std::min(std::max(s1, tet.SMin), tet.SMax);
+  seg.Snap = 1e-10 * std::max(std::fabs(tet.SMin), std::fabs(tet.SMax));
   return true;
 }
 
+// One segment of world length `length`, scalar s0 at its front and s1 at
+// its back, with the isosurfaces it crosses (ptIsosurfaces.h): split at
+// each crossing, the pieces integrated, each surface composited over what
+// is behind it, C += T a c, T *= 1 - a. `front` as in Integrate.
+int IntegrateWithIsosurfaces(const SegmentIntegrator& integrator,
+  const std::vector<Isosurface>& surfaces, double length, double s0, double s1, double snap,
+  double rgb[3], double& transmittance, double front)
+{
+  // Snapped within 1e-10 of the scalars' magnitude, far above the
+  // rounding of the ends' barycentric interpolation (IsosurfaceCrossings).
+  std::size_t first = 0, last = 0;
+  IsosurfaceCrossings(surfaces, s0, s1, first, last, snap);
+  if (first == last || !(length > 0.0))
+  {
+    return integrator.Integrate(length, s0, s1, rgb, transmittance, front);
+  }
+  rgb[0] = rgb[1] = rgb[2] = 0.0;
+  double T = 1.0;
+  double sA = s0;
+  double uA = 0.0;
+  int pieces = 0;
+  const bool rising = s1 > s0;
+  const std::size_t count = last - first;
+  for (std::size_t i = 0; i <= count; ++i)
+  {
+    const Isosurface* iso = nullptr;
+    double sB = s1;
+    double uB = length;
+    if (i < count)
+    {
+      iso = &surfaces[rising ? first + i : last - 1 - i];
+      sB = iso->Value;
+      uB = std::min(length, std::max(uA, length * ((sB - s0) / (s1 - s0))));
+    }
+    double c[3], t;
+    pieces += integrator.Integrate(uB - uA, sA, sB, c, t, front * T);
+    for (int k = 0; k < 3; ++k)
+    {
+      rgb[k] += T * c[k];
+    }
+    T *= t;
+    if (iso)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        rgb[k] += T * iso->Opacity * iso->Color[k];
+      }
+      T *= 1.0 - iso->Opacity;
+    }
+    if (front * T == 0.0)
+    {
+      break;
+    }
+    sA = sB;
+    uA = uB;
+  }
+  transmittance = T;
+  return pieces;
+}
+
 // Front-to-back compositing of the sorted segments of one ray (direction
-// `direction`), lit by `shading` when it is on.
+// `direction`), with the isosurfaces they cross, lit by `shading` when it is on.
 inline int Composite(const SegmentIntegrator& integrator, std::vector<Segment>& segs,
   double lengthScale, const double background[3], double rgba[4], const ShadingModel& shading,
-  const double direction[3])
+  const double direction[3], const std::vector<Isosurface>& surfaces)
 {
   double ray[3] = { direction[0], direction[1], direction[2] };
   Normalize(ray);
@@ -432,7 +494,8 @@ inline int Composite(const SegmentIntegrator& integrator, std::vector<Segment>& 
   {
     double c[3];
     double t;
-    pieces += integrator.Integrate((seg.T1 - seg.T0) * lengthScale, seg.S0, seg.S1, c, t, T);
+    pieces += IntegrateWithIsosurfaces(
+      integrator, surfaces, (seg.T1 - seg.T0) * lengthScale, seg.S0, seg.S1, seg.Snap, c, t, T);
     if (shading.Enabled)
     {
       // The colour's affine map, constant on the segment (ptShading.h).
@@ -914,7 +977,7 @@ void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
     return;
   }
   Composite(this->Integrator, segs, lengthScale, this->Background, rgba, this->Shading,
-    ray.Direction);
+    ray.Direction, this->Isosurfaces);
 }
 
 
@@ -1195,7 +1258,7 @@ bool ReferenceRenderer::Render(std::string& error)
             else
             {
               localPieces += Composite(this->Integrator, segs, lengthScale, background, px,
-                this->Shading, ray.Direction);
+                this->Shading, ray.Direction, this->Isosurfaces);
             }
           }
         }

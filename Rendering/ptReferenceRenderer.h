@@ -73,6 +73,13 @@
  * gradient (in double, from the four vertices), the lights and the pixel's
  * unit ray: exact, as the map is constant on the segment.
  *
+ * Isosurfaces (SetIsosurfaces, ptIsosurfaces.h): under the composite
+ * mode, a segment whose scalar crosses isovalues is split at each crossing
+ * (the scalar is linear along it, so the crossing's parameter is exact),
+ * its pieces integrated as above and each surface composited over what is
+ * behind it at its crossing, C += T a c, T *= 1 - a; shading maps the
+ * whole segment afterwards (the map is linear in C and 1 - T).
+ *
  * Acceleration: tetrahedra are binned into 16 x 16 pixel tiles by the
  * screen bounding box of their part between the near and far planes (so a
  * tetrahedron partly behind the eye has a bounded box); each pixel tests the
@@ -92,6 +99,7 @@
 #define ptReferenceRenderer_h
 
 #include "ptCamera.h"
+#include "ptIsosurfaces.h"
 #include "ptShading.h"
 #include "ptTransferFunction.h"
 #include "vtkPTRenderingModule.h" // For export macro
@@ -275,6 +283,9 @@ public:
   /// Shading of the composite mode (ptShading.h); default off.
   void SetShading(const ShadingModel& shading) { this->Shading = shading; }
   const ShadingModel& GetShading() const { return this->Shading; }
+  /// Isosurfaces of the composite mode, sorted by value (MakeIsosurfaces); default none.
+  void SetIsosurfaces(std::vector<Isosurface> surfaces) { this->Isosurfaces = std::move(surfaces); }
+  const std::vector<Isosurface>& GetIsosurfaces() const { return this->Isosurfaces; }
   BlendMode GetBlendMode() const { return this->Blend; }
   /// Average: only scalars in [lo, hi] count (default: all).
   void SetAverageRange(double lo, double hi)
@@ -345,6 +356,7 @@ private:
   SegmentIntegrator Integrator;
   BlendMode Blend = BlendMode::Composite;
   ShadingModel Shading;
+  std::vector<Isosurface> Isosurfaces;
   double AverageRange[2] = { -1e300, 1e300 };
   pt::Camera Camera;
   int Width = 0;

@@ -1,6 +1,7 @@
 #include "vtkPTReferenceRenderer.h"
 
 #include "ptCamera.h"
+#include "ptIsosurfaces.h"
 #include "ptReferenceRenderer.h"
 #include "ptTetrahedralMesh.h"
 #include "ptTransferFunction.h"
@@ -39,6 +40,7 @@ static_assert(static_cast<int>(vtkPTReferenceRenderer::OPACITY_MODEL_LINEAR_TAU)
 struct vtkPTReferenceRenderer::Internals
 {
   pt::ReferenceMesh Mesh;
+  pt::IsosurfaceStyle IsosurfaceStyle;
   vtkUnstructuredGrid* MeshInput = nullptr;
   vtkMTimeType MeshBuiltFrom = 0;
   std::string ScalarKey;
@@ -414,6 +416,15 @@ int vtkPTReferenceRenderer::RenderImage()
     vtkWarningMacro("Shading: " << shadingWarning << ".");
   }
   renderer.SetShading(shading);
+  // Isosurfaces (composite only): the property's isovalues, styled.
+  std::vector<pt::Isosurface> surfaces;
+  if (this->BlendMode == COMPOSITE_BLEND && this->EmbeddedIsosurfaces &&
+    !pt::MakeIsosurfaces(
+      this->VolumeProperty->GetIsoSurfaceValues(), tf, impl.IsosurfaceStyle, surfaces, error))
+  {
+    vtkErrorMacro("Isosurfaces: " << error << ".");
+  }
+  renderer.SetIsosurfaces(std::move(surfaces));
   renderer.SetAverageRange(this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
   renderer.SetNumberOfThreads(this->NumberOfThreads);
   if (!this->UpdateOpaqueLayer(cam))
@@ -529,6 +540,48 @@ int vtkPTReferenceRenderer::GetNumberOfThreadsUsed()
   return this->Impl->Statistics.Threads;
 }
 
+//------------------------------------------------------------------------------
+void vtkPTReferenceRenderer::SetDefaultIsosurfaceOpacity(double opacity)
+{
+  this->Impl->IsosurfaceStyle.DefaultOpacity = std::min(opacity, 1.0);
+  this->Modified();
+}
+
+double vtkPTReferenceRenderer::GetDefaultIsosurfaceOpacity()
+{
+  return this->Impl->IsosurfaceStyle.DefaultOpacity;
+}
+
+void vtkPTReferenceRenderer::SetIsosurfaceOpacity(int index, double opacity)
+{
+  this->Impl->IsosurfaceStyle.SetOpacity(index, opacity);
+  this->Modified();
+}
+
+double vtkPTReferenceRenderer::GetIsosurfaceOpacity(int index)
+{
+  return this->Impl->IsosurfaceStyle.GetOpacity(index);
+}
+
+void vtkPTReferenceRenderer::SetIsosurfaceColor(int index, double r, double g, double b)
+{
+  this->Impl->IsosurfaceStyle.SetColor(index, r, g, b);
+  this->Modified();
+}
+
+void vtkPTReferenceRenderer::GetIsosurfaceColor(int index, double rgb[3])
+{
+  const auto c = this->Impl->IsosurfaceStyle.GetColor(index);
+  std::copy(c.begin(), c.end(), rgb);
+}
+
+void vtkPTReferenceRenderer::RemoveAllIsosurfaceStyles()
+{
+  this->Impl->IsosurfaceStyle.Clear();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 void vtkPTReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -541,6 +594,11 @@ void vtkPTReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "Lights: " << this->Lights << " (nullptr: a headlight)\n";
   os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";
+  os << indent << "EmbeddedIsosurfaces: " << this->EmbeddedIsosurfaces << "\n";
+  os << indent << "DefaultIsosurfaceOpacity: " << this->Impl->IsosurfaceStyle.DefaultOpacity
+     << " (negative: the scalar opacity at each isovalue), styled isovalues: "
+     << std::max(this->Impl->IsosurfaceStyle.Opacity.size(), this->Impl->IsosurfaceStyle.Color.size())
+     << "\n";
   os << indent << "AverageIPScalarRange: " << this->AverageIPScalarRange[0] << " "
      << this->AverageIPScalarRange[1] << "\n";
   os << indent << "Camera: " << this->Camera << "\n";

@@ -161,6 +161,32 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Embedded isosurfaces (composite blend only; ptIsosurfaces.h, README
+   * "Isosurfaces"), as vtkPTVolumeMapper's, when EmbeddedIsosurfaces is on
+   * (default off): the volume property's isovalues
+   * (GetIsoSurfaceValues()), each an infinitely thin surface
+   * composited where a pixel's ray crosses it, C += T a c, T *= 1 - a.
+   * Opacity a: SetIsosurfaceOpacity(index, a) for the index-th isovalue, or
+   * DefaultIsosurfaceOpacity for all (negative, the default: the scalar
+   * opacity function at the value, as VTK's isosurface blend); colour c:
+   * SetIsosurfaceColor (default the colour function's at the value; a
+   * negative red resets it). A NaN isovalue is an error and draws nothing;
+   * one outside the scalar range draws nothing.
+   */
+  vtkSetMacro(EmbeddedIsosurfaces, vtkTypeBool);
+  vtkGetMacro(EmbeddedIsosurfaces, vtkTypeBool);
+  vtkBooleanMacro(EmbeddedIsosurfaces, vtkTypeBool);
+  void SetDefaultIsosurfaceOpacity(double opacity);
+  double GetDefaultIsosurfaceOpacity();
+  void SetIsosurfaceOpacity(int index, double opacity);
+  double GetIsosurfaceOpacity(int index);
+  void SetIsosurfaceColor(int index, double r, double g, double b);
+  void GetIsosurfaceColor(int index, double rgb[3]);
+  void RemoveAllIsosurfaceStyles();
+  ///@}
+
+  ///@{
   /// Two-sided lighting, as vtkRenderer's (default on).
   vtkSetMacro(TwoSidedLighting, vtkTypeBool);
   vtkGetMacro(TwoSidedLighting, vtkTypeBool);
@@ -276,6 +302,7 @@ protected:
   vtkCamera* Camera = nullptr;
   vtkLightCollection* Lights = nullptr;
   vtkTypeBool TwoSidedLighting = 1;
+  vtkTypeBool EmbeddedIsosurfaces = 0;
   int Size[2] = { 300, 300 };
   double Background[3] = { 0.0, 0.0, 0.0 };
   double RelativeTolerance = 1e-8;

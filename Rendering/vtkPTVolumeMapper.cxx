@@ -152,6 +152,8 @@ struct vtkPTVolumeMapper::Internals
   int FramesSinceFailedCheck = -1; // -1: no failed check remembered
   bool WarnedNoABuffer = false;
   std::string ShadingWarning; // said once per distinct text (pt::MakeShading)
+  pt::IsosurfaceStyle IsosurfaceStyle; // SetIsosurfaceOpacity, SetIsosurfaceColor
+  std::string IsosurfaceError;         // said once per distinct text (pt::MakeIsosurfaces)
   std::string LastInputError; // InputError: the message and the state it was said in
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
   vtkWindow* Context = nullptr;
@@ -448,6 +450,10 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       vtkWarningMacro("Shading: " << warning << ".");
     }
     impl.ShadingWarning = frame.Shading.Enabled ? warning : std::string();
+  }
+  if (this->BlendMode == COMPOSITE_BLEND && this->EmbeddedIsosurfaces)
+  {
+    this->MakeIsosurfaces(vol, frame);
   }
   pt::CellPass& pass =
     this->Method == EXACT ? static_cast<pt::CellPass&>(impl.Exact) : impl.Classic;
@@ -1348,6 +1354,83 @@ void vtkPTVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.Context = nullptr;
 }
 
+//------------------------------------------------------------------------------
+// The property's isovalues styled (ptIsosurfaces.h), those the mesh's
+// scalars can cross: v in (min, max] (a segment crosses v when
+// (s0 >= v) != (s1 >= v)). A NaN isovalue is said once.
+void vtkPTVolumeMapper::MakeIsosurfaces(vtkVolume* vol, pt::FrameState& frame)
+{
+  Internals& impl = *this->Impl;
+  frame.Isosurfaces.clear();
+  std::vector<pt::Isosurface> surfaces;
+  std::string error;
+  if (!pt::MakeIsosurfaces(vol->GetProperty()->GetIsoSurfaceValues(), impl.Mesh.Transfer,
+        impl.IsosurfaceStyle, surfaces, error) &&
+    error != impl.IsosurfaceError)
+  {
+    vtkErrorMacro("Isosurfaces: " << error << ".");
+  }
+  impl.IsosurfaceError = error;
+  if (surfaces.empty())
+  {
+    return;
+  }
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  for (double v : impl.Mesh.Scalars)
+  {
+    lo = v < lo ? v : lo; // NaN scalars are left out
+    hi = v > hi ? v : hi;
+  }
+  for (const pt::Isosurface& s : surfaces)
+  {
+    if (s.Value > lo && s.Value <= hi)
+    {
+      frame.Isosurfaces.push_back(s);
+    }
+  }
+}
+
+void vtkPTVolumeMapper::SetDefaultIsosurfaceOpacity(double opacity)
+{
+  this->Impl->IsosurfaceStyle.DefaultOpacity = std::min(opacity, 1.0);
+  this->Modified();
+}
+
+double vtkPTVolumeMapper::GetDefaultIsosurfaceOpacity()
+{
+  return this->Impl->IsosurfaceStyle.DefaultOpacity;
+}
+
+void vtkPTVolumeMapper::SetIsosurfaceOpacity(int index, double opacity)
+{
+  this->Impl->IsosurfaceStyle.SetOpacity(index, opacity);
+  this->Modified();
+}
+
+double vtkPTVolumeMapper::GetIsosurfaceOpacity(int index)
+{
+  return this->Impl->IsosurfaceStyle.GetOpacity(index);
+}
+
+void vtkPTVolumeMapper::SetIsosurfaceColor(int index, double r, double g, double b)
+{
+  this->Impl->IsosurfaceStyle.SetColor(index, r, g, b);
+  this->Modified();
+}
+
+void vtkPTVolumeMapper::GetIsosurfaceColor(int index, double rgb[3])
+{
+  const auto c = this->Impl->IsosurfaceStyle.GetColor(index);
+  std::copy(c.begin(), c.end(), rgb);
+}
+
+void vtkPTVolumeMapper::RemoveAllIsosurfaceStyles()
+{
+  this->Impl->IsosurfaceStyle.Clear();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -1370,6 +1453,9 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << (GetBlendModeName(this->BlendMode) ? GetBlendModeName(this->BlendMode) : "unsupported")
      << " (" << this->BlendMode << "), AverageIPScalarRange: " << this->AverageIPScalarRange[0]
      << " " << this->AverageIPScalarRange[1] << "\n";
+  os << indent << "EmbeddedIsosurfaces: " << this->EmbeddedIsosurfaces << "\n";
+  os << indent << "DefaultIsosurfaceOpacity: " << this->Impl->IsosurfaceStyle.DefaultOpacity
+     << " (negative: the scalar opacity at each isovalue)\n";
   os << indent << "Shade: " << this->Shade << " (-1: the volume property's), ShadeAmbient: "
      << this->ShadeAmbient << ", ShadeDiffuse: " << this->ShadeDiffuse
      << ", ShadeSpecular: " << this->ShadeSpecular

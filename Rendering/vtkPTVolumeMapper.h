@@ -175,6 +175,39 @@ public:
   vtkGetMacro(ShadeSpecularPower, double);
   ///@}
 
+  ///@{
+  /**
+   * Embedded isosurfaces (composite blend only; the paper's section 4,
+   * ptIsosurfaces.h, README "Isosurfaces"), when EmbeddedIsosurfaces is on
+   * (default off: a vtkVolumeProperty starts with one isovalue, 0, which
+   * VTK's mappers use only in their isosurface blend). The isovalues are
+   * the volume property's (vtkVolumeProperty::GetIsoSurfaceValues(), as
+   * VTK's GPU ray cast mapper and ParaView read them), component 0. Each is an
+   * infinitely thin surface inside the volume: where a pixel's ray crosses
+   * it, colour c with opacity a is composited "over" there, between the
+   * volume in front and the volume behind (C += T a c, T *= 1 - a); exactly
+   * with EXACT, as marching-tetrahedra polygons in each cell's slot of the
+   * visibility order with CLASSIC. Opacity a: SetIsosurfaceOpacity(index,
+   * a) for the index-th isovalue, else DefaultIsosurfaceOpacity (negative,
+   * the default: the scalar opacity function at the value, as VTK's
+   * isosurface blend). Colour c: SetIsosurfaceColor(index, r, g, b), else
+   * the colour function's at the value (a negative red resets it). Shading
+   * lights the surfaces as the volume (the cell's gradient is their
+   * normal). A NaN isovalue is an error (said once) and draws nothing; one
+   * outside the scalar range draws nothing, and is no error.
+   */
+  vtkSetMacro(EmbeddedIsosurfaces, vtkTypeBool);
+  vtkGetMacro(EmbeddedIsosurfaces, vtkTypeBool);
+  vtkBooleanMacro(EmbeddedIsosurfaces, vtkTypeBool);
+  void SetDefaultIsosurfaceOpacity(double opacity);
+  double GetDefaultIsosurfaceOpacity();
+  void SetIsosurfaceOpacity(int index, double opacity);
+  double GetIsosurfaceOpacity(int index);
+  void SetIsosurfaceColor(int index, double r, double g, double b);
+  void GetIsosurfaceColor(int index, double rgb[3]);
+  void RemoveAllIsosurfaceStyles();
+  ///@}
+
   /**
    * Section 2.5: opacity at the thick vertex from its thickness l and the
    * extinction at its front and back, tau0 and tau1.
@@ -565,6 +598,7 @@ protected:
   int LastOrderingUsed = ORDERING_MPVO;
   vtkIdType LastNumberOfCellsInCycles = 0;
   double AverageIPScalarRange[2] = { VTK_FLOAT_MIN, VTK_FLOAT_MAX };
+  vtkTypeBool EmbeddedIsosurfaces = 0;
   int Shade = -1; // -1: the volume property's (SetShade)
   double ShadeAmbient = 0.0;
   double ShadeDiffuse = 0.7;
@@ -619,6 +653,8 @@ protected:
   vtkOpenGLRenderWindow* UseWindowOf(vtkRenderer* ren);
   /// The grid bars (SetGridBars) into the window's colour and depth, before the volume.
   void DrawGridBars(vtkRenderer* ren, vtkVolume* vol);
+  /// The frame's isosurfaces (SetIsosurfaceOpacity): the property's, styled.
+  void MakeIsosurfaces(vtkVolume* vol, pt::FrameState& frame);
   /**
    * The intensity blend modes' frame, after the mesh and the colours are up
    * to date: no sort, the exact method's primitives reduced by

@@ -10,7 +10,8 @@ foreach (test IN ITEMS
     TestReferenceOpaqueLayer    # opaque geometry: per-pixel depth limits and background
     TestReferenceWrapper        # vtkPTReferenceRenderer: errors, orientation
     TestReferenceProgress       # vtkPTReferenceRenderer: progress events, abort
-    TestReferenceTransferNodes) # 10,000 control points: pieces a segment, opaque stop
+    TestReferenceTransferNodes  # 10,000 control points: pieces a segment, opaque stop
+    TestReferenceIsosurfaces)   # embedded isosurfaces: closed form and RK4 on a slab, crossings, NaN
   pt_add_cxx_test(NAME ${test} SOURCES ${test}.cxx LABELS "reference;unit")
 endforeach ()
 
