@@ -77,7 +77,8 @@ set(shader_files
   glsl/ptCellRayFS.glsl
   glsl/ptIntensityFS.glsl
   glsl/ptIntensityResolveFS.glsl
-  glsl/ptShadingFS.glsl)
+  glsl/ptShadingFS.glsl
+  glsl/ptIsosurfacesFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

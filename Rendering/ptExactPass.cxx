@@ -2,6 +2,7 @@
 
 #include "ptABuffer.h"
 #include "ptCoveringPolygon.h"
+#include "ptFaceAdjacency.h"
 #include "ptFrameState.h"
 #include "ptGLError.h"
 #include "ptMeshCache.h"
@@ -26,6 +27,7 @@
 #include "ptCellRayFS.h"
 #include "ptExactFS.h"
 #include "ptExactVS.h"
+#include "ptIsosurfacesFS.h"
 #include "ptShadingFS.h"
 
 #include <algorithm>
@@ -33,6 +35,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 
 namespace pt
@@ -333,8 +336,14 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
     this->CellsPerChunk = cellsPerChunk;
     this->Uploaded = false;
   }
+  // Isosurfaces need each cell's interior faces (UploadCells).
+  const bool isosurfacesDrawn = !this->FragmentShader && !frame.Isosurfaces.empty();
+  if (isosurfacesDrawn && this->InteriorFacesFor != mesh.MeshBuiltFrom)
+  {
+    this->Uploaded = false;
+  }
   if ((this->GeometryBuiltFrom != mesh.WorldBuiltFrom || !this->Uploaded) &&
-    !this->UploadCells(renWin, mesh, owner))
+    !this->UploadCells(renWin, mesh, owner, isosurfacesDrawn))
   {
     return nullptr;
   }
@@ -344,10 +353,26 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
     return nullptr;
   }
   std::string fragment = this->FragmentShader ? this->FragmentShader : ptExactFS;
+  // Isosurfaces: their count compiled in (the cell ray then keeps its
+  // entry and exit faces), none of their code without them.
+  const int isosurfaces = isosurfacesDrawn
+    ? static_cast<int>(std::min<std::size_t>(frame.Isosurfaces.size(), MaxIsosurfaces))
+    : 0;
+  if (isosurfacesDrawn && frame.Isosurfaces.size() > MaxIsosurfaces && !this->WarnedIsosurfaces)
+  {
+    vtkWarningWithObjectMacro(owner, "The exact method draws at most "
+        << MaxIsosurfaces << " isosurfaces; " << frame.Isosurfaces.size()
+        << " are set: those of the " << MaxIsosurfaces << " lowest values are drawn.");
+    this->WarnedIsosurfaces = true;
+  }
+  const std::string isosurfaceDefine =
+    isosurfaces > 0 ? "#define PT_ISOSURFACES " + std::to_string(isosurfaces) + "\n" : "";
   vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec",
     "#define PT_CELL_CHUNKS " + std::to_string(std::max(1, this->NumberOfChunks)) + "\n" +
       (this->LinearTau ? "#define PT_LINEAR_TAU 1\n" : "") +
-      (frame.OpaqueScene ? "#define PT_SCENE_DEPTH 1\n" : "") + ptCellRayFS);
+      (frame.OpaqueScene ? "#define PT_SCENE_DEPTH 1\n" : "") + isosurfaceDefine + ptCellRayFS);
+  vtkShaderProgram::Substitute(fragment, "//PT::Isosurfaces::Dec",
+    isosurfaces > 0 ? std::string(ptIsosurfacesFS) : std::string("\n"));
   // Shading: the exact method's own shader only (the intensity modes are not lit, as in VTK).
   const bool shaded = !this->FragmentShader && frame.Shading.Enabled;
   // The lighting path and the number of lights are compiled in (llvmpipe
@@ -376,6 +401,10 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   if (shaded)
   {
     this->SetShadingUniforms(program, frame.Shading);
+  }
+  if (isosurfaces > 0)
+  {
+    this->SetIsosurfaceUniforms(program, frame, isosurfaces);
   }
 
   // Every sampler bound: those of absent chunks to the first one's unit
@@ -419,8 +448,29 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
 // Mesh data, once per mesh and model matrix: per cell its centroid
 // relative to the mesh centre, and its planes and scalar gradient relative
 // to the centroid (single precision stays accurate for thin cells).
-bool ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner)
+bool ExactPass::UploadCells(
+  vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner, bool interiorFaces)
 {
+  // Isosurfaces: which of each cell's faces it shares with another cell
+  // (bit k: face k, opposite vertex k), once per mesh; only there does a
+  // segment's end snap onto an isovalue (glsl/ptIsosurfacesFS.glsl).
+  if (interiorFaces && this->InteriorFacesFor != mesh.MeshBuiltFrom)
+  {
+    TetFaceAdjacency adjacency;
+    BuildTetFaceAdjacency(mesh.TetPoints.data(), mesh.GetNumberOfCells(), mesh.World.data(),
+      adjacency);
+    this->InteriorFaces.assign(static_cast<std::size_t>(mesh.GetNumberOfCells()), 0);
+    for (std::size_t c = 0; c < this->InteriorFaces.size(); ++c)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        this->InteriorFaces[c] |= adjacency.Twin[4 * c + k] >= 0 ? (1u << k) : 0u;
+      }
+    }
+    this->InteriorFacesFor = mesh.MeshBuiltFrom;
+  }
+  const bool faces = this->InteriorFacesFor == mesh.MeshBuiltFrom &&
+    this->InteriorFaces.size() == static_cast<std::size_t>(mesh.GetNumberOfCells());
   const vtkIdType numPoints = mesh.GetNumberOfPoints();
   const vtkIdType numTets = mesh.GetNumberOfCells();
   double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
@@ -510,6 +560,7 @@ bool ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
           std::copy(&g.Planes[0][0], &g.Planes[0][0] + 16, out);
           std::copy(g.Gradient, g.Gradient + 4, out + 16);
           std::copy(centroid, centroid + 3, out + 20);
+          out[23] = faces ? static_cast<float>(this->InteriorFaces[static_cast<std::size_t>(c)]) : 0.0f;
         }
         else
         {
@@ -791,6 +842,34 @@ void ExactPass::SetShadingUniforms(vtkShaderProgram* program, const ShadingModel
   program->SetUniform3fv("shadingLightAmbient", MaxShadingLights, ambient);
   program->SetUniform3fv("shadingLightDiffuse", MaxShadingLights, diffuse);
   program->SetUniform3fv("shadingLightSpecular", MaxShadingLights, specular);
+}
+
+// The isosurfaces' uniforms (glsl/ptIsosurfacesFS.glsl): values mapped as
+// the scalars ((s - origin) * scale, in [-1, 1]), premultiplied colours.
+// An end on an interior face within 8 float steps of 1 of an isovalue
+// snaps onto it: above the rounding of a shared face's scalar in the two
+// cells (isosurfaces on the faces of integer data are drawn once,
+// Accuracy_isosurfaces_layers_faces), and small, since a ray whose scalar
+// only comes that close to v and turns back is then taken to touch it
+// (two crossings where there are none).
+void ExactPass::SetIsosurfaceUniforms(
+  vtkShaderProgram* program, const FrameState& frame, int count)
+{
+  std::vector<float> values(static_cast<std::size_t>(count));
+  std::vector<float> colors(4 * static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i)
+  {
+    const Isosurface& s = frame.Isosurfaces[static_cast<std::size_t>(i)];
+    values[i] = static_cast<float>((s.Value - this->ScalarOrigin) * this->ScalarScale);
+    for (int k = 0; k < 3; ++k)
+    {
+      colors[4 * i + k] = static_cast<float>(s.Opacity * s.Color[k]);
+    }
+    colors[4 * i + 3] = static_cast<float>(s.Opacity);
+  }
+  program->SetUniform1fv("isoValues", count, values.data());
+  program->SetUniform4fv("isoColors", count, reinterpret_cast<const float(*)[4]>(colors.data()));
+  program->SetUniformf("isoSnap", 8.0f * std::numeric_limits<float>::epsilon());
 }
 
 bool ExactPass::DrawBatch(vtkShaderProgram* program, const ABuffer*, vtkObject* owner)

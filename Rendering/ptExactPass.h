@@ -61,11 +61,19 @@ public:
 
 private:
   // False, with an error on owner, when OpenGL could not take the buffers (ptGLError.h).
-  bool UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner);
+  bool UploadCells(
+    vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner, bool interiorFaces);
   bool UploadTransferFunction(
     vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner);
   void SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame);
   void SetShadingUniforms(vtkShaderProgram* program, const ShadingModel& shading);
+  void SetIsosurfaceUniforms(vtkShaderProgram* program, const FrameState& frame, int count);
+  /// The isosurfaces one program takes (uniform arrays); more are not drawn, with a warning.
+  static constexpr std::size_t MaxIsosurfaces = 64;
+  bool WarnedIsosurfaces = false;
+  // Per cell, bit k: face k is shared with another cell (isosurfaces only).
+  std::vector<unsigned char> InteriorFaces;
+  vtkMTimeType InteriorFacesFor = 0; // the mesh they were found for
 
   bool LinearTau = false;
   const char* FragmentShader = nullptr;

@@ -69,6 +69,39 @@ bool MeshCache::UpdateColors(vtkVolumeProperty* property, vtkMTimeType stamp, Op
 }
 
 //------------------------------------------------------------------------------
+void MeshCache::ShowIsosurfaceCells(const std::vector<Isosurface>& surfaces)
+{
+  if (surfaces.empty() || this->IsosurfaceCellsFor == this->ColorsBuiltFrom)
+  {
+    return;
+  }
+  this->IsosurfaceCellsFor = this->ColorsBuiltFrom;
+  const vtkIdType numTets = static_cast<vtkIdType>(this->CellVisible.size());
+  vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      if (this->CellVisible[c])
+      {
+        continue;
+      }
+      const vtkIdType* pts = &this->TetPoints[4 * c];
+      double lo = this->Scalars[pts[0]], hi = lo;
+      bool finite = true;
+      for (int v = 0; v < 4; ++v)
+      {
+        const double s = this->Scalars[pts[v]];
+        finite = finite && std::isfinite(s);
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+      }
+      std::size_t first = 0, last = 0;
+      IsosurfaceCrossings(surfaces, lo, hi, first, last);
+      this->CellVisible[c] = finite && last > first;
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
 void MeshCache::UpdateWorldPoints(vtkMatrix4x4* model)
 {
   vtkUnstructuredGrid* tets = this->Tetrahedra;

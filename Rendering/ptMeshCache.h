@@ -13,6 +13,7 @@
 #ifndef ptMeshCache_h
 #define ptMeshCache_h
 
+#include "ptIsosurfaces.h"
 #include "ptTransferFunction.h"
 
 #include "vtkSmartPointer.h"
@@ -66,6 +67,15 @@ struct MeshCache
    */
   bool UpdateColors(vtkVolumeProperty* property, vtkMTimeType stamp, OpacityModel model,
     std::string& error, bool everyFiniteCell = false);
+
+  /**
+   * Cells an isosurface crosses (lo < v <= hi, ptIsosurfaces.h) are
+   * visible however transparent their volume: once per UpdateColors build
+   * (any change of the isovalues or their styles is one, through the
+   * property's or the mapper's MTime).
+   */
+  void ShowIsosurfaceCells(const std::vector<Isosurface>& surfaces);
+  vtkMTimeType IsosurfaceCellsFor = 0; // the ColorsBuiltFrom they were shown for
 
   /// World coordinates of the points through the volume's model matrix,
   /// kept while the mesh and the matrix are unchanged.

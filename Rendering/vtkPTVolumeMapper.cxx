@@ -1388,6 +1388,7 @@ void vtkPTVolumeMapper::MakeIsosurfaces(vtkVolume* vol, pt::FrameState& frame)
       frame.Isosurfaces.push_back(s);
     }
   }
+  impl.Mesh.ShowIsosurfaceCells(frame.Isosurfaces);
 }
 
 void vtkPTVolumeMapper::SetDefaultIsosurfaceOpacity(double opacity)

@@ -56,6 +56,13 @@ vec4 CellTexel(int cell, int k)
 #endif
 }
 
+#ifdef PT_ISOSURFACES
+// The faces CellSegment's segment enters and leaves by (k: the face
+// opposite vertex k), -1 where a clipping plane or an opaque surface ends it.
+int cellEntryFace = -1;
+int cellExitFace = -1;
+#endif
+
 // The segment of this fragment's pixel ray in `cell`: its scalars at the
 // front and the back (the GPU's mapped scalars), its world length, and the
 // depths of its ends along viewDirection from the mesh centre's plane (the
@@ -86,6 +93,10 @@ bool CellSegment(int cell, out float sFront, out float sBack, out float segmentL
     float nd = dot(plane.xyz, dir);
     float dist = dot(plane.xyz, o) + plane.w;
     float t = -dist / nd;
+#ifdef PT_ISOSURFACES
+    cellExitFace = (nd > 0.0 && t < tExit) ? k : cellExitFace;
+    cellEntryFace = (nd < 0.0 && t > tEnter) ? k : cellEntryFace;
+#endif
     tExit = (nd > 0.0) ? min(tExit, t) : tExit;
     tEnter = (nd < 0.0) ? max(tEnter, t) : tEnter;
     outside = outside || (nd == 0.0 && dist > 0.0); // parallel to a face, outside it
@@ -93,6 +104,10 @@ bool CellSegment(int cell, out float sFront, out float sBack, out float segmentL
   // Nothing outside the clipping range is seen.
   vec3 oFromCenter = c + o;
   float depthRate = dot(viewDirection, dir); // > 0: depth gained per unit along the ray
+#ifdef PT_ISOSURFACES
+  cellEntryFace = (nearOffset - dot(viewDirection, oFromCenter)) / depthRate > tEnter ? -1 : cellEntryFace;
+  cellExitFace = (farOffset - dot(viewDirection, oFromCenter)) / depthRate < tExit ? -1 : cellExitFace;
+#endif
   tEnter = max(tEnter, (nearOffset - dot(viewDirection, oFromCenter)) / depthRate);
   tExit = min(tExit, (farOffset - dot(viewDirection, oFromCenter)) / depthRate);
 #ifdef PT_SCENE_DEPTH
@@ -102,6 +117,9 @@ bool CellSegment(int cell, out float sFront, out float sBack, out float segmentL
   if (opaque < 1.0)
   {
     vec4 w = clipToWorld * vec4(ndcXY, 2.0 * opaque - 1.0, 1.0);
+#ifdef PT_ISOSURFACES
+    cellExitFace = dot((w.xyz / w.w - c) - o, dir) < tExit ? -1 : cellExitFace;
+#endif
     tExit = min(tExit, dot((w.xyz / w.w - c) - o, dir));
   }
 #endif

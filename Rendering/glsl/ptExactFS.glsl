@@ -30,6 +30,8 @@ uniform float unitDistance;
 uniform float maximumOpacity;
 // Shading (ptShadingFS.glsl): ShadingFactors, ShadingRay.
 //PT::Shading::Dec
+// Embedded isosurfaces (ptIsosurfacesFS.glsl): IsoBegin, IsoNext, IsoComposite.
+//PT::Isosurfaces::Dec
 //PT::Output::Dec
 
 // -ln(1 - a), a in [0, 1): a series for small a, where 1 - a would lose a's digits.
@@ -175,6 +177,13 @@ void main()
   // after that the control points come in order.
   vec3 C = vec3(0.0);
   float T = 1.0;
+#ifdef PT_ISOSURFACES
+  // Once per piece between the isosurfaces the segment crosses, each
+  // composited behind its piece (ptIsosurfacesFS.glsl).
+  IsoWalk iso = IsoBegin(vCell, sFront, sBack, length);
+  for (int piece = 0; piece <= PT_ISOSURFACES && IsoNext(iso, T, sFront, sBack, length); ++piece)
+  {
+#endif
   float sA = sFront;
   int interval = Interval(sFront);
   vec4 vA = EvaluateIn(interval, sFront);
@@ -212,6 +221,10 @@ void main()
     vA = vB;
     next += increasing ? 1 : -1;
   }
+#ifdef PT_ISOSURFACES
+    IsoComposite(iso, C, T);
+  }
+#endif
 #ifdef PT_SHADING
   // Lit: the colour's affine map, constant on the segment (ptShading.h):
   // C' = scale C + offset (1 - T).

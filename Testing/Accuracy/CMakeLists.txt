@@ -92,6 +92,32 @@ foreach (case IN ITEMS
     TIMEOUT 600)
 endforeach ()
 
+# Embedded isosurfaces (the property's isovalues, an opacity and colour each)
+# against the reference, both methods (TestIsosurfaces.py): exact within 1/255
+# in float everywhere, classic (marching tetrahedra) printed; one surface,
+# three nested, an opaque one, the default style, shaded; values out of the
+# range (nothing drawn, no error), NaN (one error), degenerate cells (every
+# pixel finite).
+foreach (case IN ITEMS
+    builtin:one builtin:nested builtin:opaque builtin:default builtin:shaded
+    builtin:out_of_range builtin:nan builtin_parallel:nested builtin_inside:nested
+    builtin_degenerate:nested opaque_sphere:nested
+    fertility:one fertility:nested fertility:opaque spx:nested layers:faces layers:opaque)
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 scene)
+  list(GET parts 1 kind)
+  add_test(NAME Accuracy_isosurfaces_${scene}_${kind}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestIsosurfaces.py"
+      --output-dir "${PT_TEST_OUTPUT_DIR}/Accuracy"
+      --data-dir "${PT_DATA_DIR}"
+      ${scene} ${kind})
+  set_tests_properties(Accuracy_isosurfaces_${scene}_${kind} PROPERTIES
+    ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
+    SKIP_RETURN_CODE 125
+    LABELS "accuracy"
+    TIMEOUT 600)
+endforeach ()
+
 # ptrender --method reference: the same scene through the reference, its
 # --raw (A = 1 - T) and PNG, --frames, and agreement with the exact method
 # (raw_float: the two --raw in float).

@@ -3,7 +3,8 @@
 The scene files are those every tool of the project reads (README.md,
 "Scene files and the exact image"): tf.json, a transfer function as
 {"color": [[s, r, g, b], ...], "opacity": [[s, a], ...], "unit_distance": d,
-"background": [r, g, b], optional "opacity_model"}, and camera.json, a
+"background": [r, g, b], optional "opacity_model" and "isosurfaces": [[v, a] or
+[v, a, r, g, b], ...], embedded isosurfaces: apply_isosurfaces}, and camera.json, a
 vtkCamera as {"position", "focal_point", "view_up", "view_angle",
 "parallel_projection", "parallel_scale", optional "clipping_range"}.
 
@@ -39,6 +40,26 @@ def property_from_tf(tf):
     prop.SetInterpolationTypeToLinear()
     prop.ShadeOff()
     return prop
+
+
+def apply_isosurfaces(tf, prop, target):
+    """tf.json's optional "isosurfaces" ([[v, a] or [v, a, r, g, b], ...]: value, opacity in
+    [0, 1], optional colour; README "Isosurfaces") onto the property's isovalues and a
+    vtkPTVolumeMapper's or vtkPTReferenceRenderer's (`target`) opacities and colours, with
+    EmbeddedIsosurfaces on; without the key, EmbeddedIsosurfaces off. Returns the count."""
+    entries = tf.get("isosurfaces") or []
+    values = prop.GetIsoSurfaceValues()
+    values.SetNumberOfContours(len(entries))
+    target.RemoveAllIsosurfaceStyles()
+    for i, entry in enumerate(entries):
+        if len(entry) not in (2, 5):
+            raise ValueError("isosurfaces: each must be [v, a] or [v, a, r, g, b]")
+        values.SetValue(i, float(entry[0]))
+        target.SetIsosurfaceOpacity(i, float(entry[1]))
+        if len(entry) == 5:
+            target.SetIsosurfaceColor(i, *[float(c) for c in entry[2:]])
+    target.SetEmbeddedIsosurfaces(1 if entries else 0)
+    return len(entries)
 
 
 def tf_from_property(prop, background, opacity_model=None):
