@@ -12,7 +12,7 @@ const char* const Usage =
   "[--camera camera.json] [--size W H] [--method NAME] [--sort ORDERING] "
   "[--blend composite|maximum|minimum|average] "
   "[--shade [--ambient A] [--diffuse D] [--specular S] [--specular-power P] [--light X Y Z]...] "
-  "[--integration exponential|linear] "
+  "[--isosurface V[:A]]... [--integration exponential|linear] "
   "[--opacity-model vtk|linear-tau] [--output out.png] [--raw out.npy] [--frames N] "
   "[--interactive [RATE]] [--background-grid] [--grid-bars N] [--grid-bars-width F] "
   "[--grid-bars-color R G B] [--save-tf FILE] [--save-camera FILE] [--help]";
@@ -95,6 +95,15 @@ optional. camera.json needs position, focal_point, view_up, and view_angle
   --light X Y Z       a directional scene light shining from (X, Y, Z) towards
                       the origin (white, intensity 1); repeat for more. Without
                       it, one headlight (VTK's default lighting).
+  --isosurface V[:A]  an isosurface of value V embedded in the volume (the
+                      volume property's isovalues; repeat for more, after
+                      tf.json's "isosurfaces"): where a pixel's ray crosses V,
+                      the transfer function's colour at V is composited there
+                      with opacity A in [0, 1] (default: the scalar opacity at
+                      V, as VTK's isosurface blend), between the volume in
+                      front and behind. Exact for the exact method and the
+                      reference; marching tetrahedra for classic. Composite
+                      only; a NaN V is an error, a V out of range draws nothing.
   --method NAME       rendering method of vtkPTVolumeMapper (default classic,
                       the 1990 paper); known: @METHODS@. Or `reference`: the
                       exact CPU ray caster vtkPTReferenceRenderer instead of the

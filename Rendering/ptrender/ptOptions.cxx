@@ -262,6 +262,30 @@ Parser::Parser(Options& opt)
   };
   light.Lack = badLight;
   this->Add(this->App.add_option("--light")->type_size(3), light);
+  // --isosurface V[:A]: a value (any number, NaN included: the mapper says
+  // it is not drawn) and an opacity in [0, 1].
+  this->Value("--isosurface", "a value V or V:A", [&](const std::string& v) {
+    const std::size_t colon = v.find(':');
+    const std::string value = v.substr(0, colon);
+    const std::string opacity = colon == std::string::npos ? "" : v.substr(colon + 1);
+    char* end = nullptr;
+    errno = 0;
+    const double s = std::strtod(value.c_str(), &end);
+    bool ok = !value.empty() && *end == '\0';
+    double a = -1.0;
+    if (ok && colon != std::string::npos)
+    {
+      errno = 0;
+      a = std::strtod(opacity.c_str(), &end);
+      ok = !opacity.empty() && errno == 0 && *end == '\0' && a >= 0.0 && a <= 1.0;
+    }
+    if (!ok)
+    {
+      ValueError("--isosurface needs a value V or V:A with an opacity A in [0, 1], got '" + v + "'");
+    }
+    opt.Isosurfaces.push_back(s);
+    opt.Isosurfaces.push_back(a);
+  });
   this->Flag("--background-grid", [&] { opt.BackgroundGrid = true; });
   this->Value("--grid-bars", "a number of planes", [&](const std::string& v) {
     if (!ParseInt(v, 0, 100, opt.GridBars))

@@ -52,6 +52,9 @@ struct Options
   /// --light X Y Z (repeatable): directional scene lights shining from (X, Y, Z) towards
   /// the origin, 3 numbers each; none: the renderer's headlight
   std::vector<double> Lights;
+  /// --isosurface V[:A] (repeatable): embedded isosurfaces after tf.json's, value and
+  /// opacity pairs (opacity -1: the transfer function's at v)
+  std::vector<double> Isosurfaces;
   bool BackgroundGrid = false;
   int GridBars = 0;              ///< --grid-bars N: planes per axis (vtkPTVolumeMapper::SetGridBars)
   double GridBarsWidth = 0.005;  ///< --grid-bars-width: a bar's side / the bounds' diagonal

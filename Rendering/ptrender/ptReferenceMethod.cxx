@@ -118,6 +118,7 @@ bool ReferenceMethod::RenderFirstFrame()
   reference->SetVolumeProperty(this->View.Property);
   reference->SetOpacityModel(this->View.Mapper->GetOpacityModel());
   reference->SetBlendMode(this->View.Mapper->GetBlendMode());
+  ApplyIsosurfaces(this->View.TF, this->View.Property, reference);
   reference->SetCamera(this->View.Camera);
   reference->SetLights(this->View.Renderer->GetLights());
   reference->SetTwoSidedLighting(this->View.Renderer->GetTwoSidedLighting());

@@ -2,8 +2,10 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkPTReferenceRenderer.h"
 #include "vtkPTVolumeMapper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
@@ -13,6 +15,7 @@
 #include VTK_NLOHMANN_JSON(json.hpp)
 // clang-format on
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -165,6 +168,38 @@ bool IsParallel(const std::array<double, 3>& a, const std::array<double, 3>& b)
 }
 } // namespace
 
+namespace
+{
+template <typename Target>
+void ApplyIsosurfacesTo(const TransferFunctionFile& tf, vtkVolumeProperty* property, Target* target)
+{
+  vtkContourValues* values = property->GetIsoSurfaceValues();
+  values->SetNumberOfContours(static_cast<int>(tf.Isosurfaces.size()));
+  target->RemoveAllIsosurfaceStyles();
+  for (std::size_t i = 0; i < tf.Isosurfaces.size(); ++i)
+  {
+    const IsosurfaceEntry& e = tf.Isosurfaces[i];
+    const int index = static_cast<int>(i);
+    values->SetValue(index, e.Value);
+    target->SetIsosurfaceOpacity(index, e.Opacity);
+    target->SetIsosurfaceColor(index, e.Color[0], e.Color[1], e.Color[2]);
+  }
+  target->SetEmbeddedIsosurfaces(tf.Isosurfaces.empty() ? 0 : 1);
+}
+} // namespace
+
+void ApplyIsosurfaces(
+  const TransferFunctionFile& tf, vtkVolumeProperty* property, vtkPTVolumeMapper* mapper)
+{
+  ApplyIsosurfacesTo(tf, property, mapper);
+}
+
+void ApplyIsosurfaces(
+  const TransferFunctionFile& tf, vtkVolumeProperty* property, vtkPTReferenceRenderer* reference)
+{
+  ApplyIsosurfacesTo(tf, property, reference);
+}
+
 int OpacityModelFromName(const std::string& name)
 {
   if (name == "vtk")
@@ -232,6 +267,37 @@ TransferFunctionFile ReadTransferFunction(const std::string& path)
     if (tf.Background[i] < 0 || tf.Background[i] > 1)
     {
       Fail(path, "background: values must be in [0, 1]");
+    }
+  }
+  auto iso = doc.find("isosurfaces");
+  if (iso != doc.end())
+  {
+    const std::string must =
+      "isosurfaces must be a list of [v, a] or [v, a, r, g, b] (a, r, g, b in [0, 1])";
+    if (!iso->is_array())
+    {
+      Fail(path, must);
+    }
+    for (const json& e : *iso)
+    {
+      if (!(IsNumberList(e, 2) || IsNumberList(e, 5)))
+      {
+        Fail(path, must);
+      }
+      IsosurfaceEntry entry;
+      entry.Value = e[0].get<double>();
+      entry.Opacity = e[1].get<double>();
+      bool ok = entry.Opacity >= 0.0 && entry.Opacity <= 1.0;
+      for (std::size_t k = 2; k < e.size(); ++k)
+      {
+        entry.Color[k - 2] = e[k].get<double>();
+        ok = ok && entry.Color[k - 2] >= 0.0 && entry.Color[k - 2] <= 1.0;
+      }
+      if (!ok)
+      {
+        Fail(path, must);
+      }
+      tf.Isosurfaces.push_back(entry);
     }
   }
   auto model = doc.find("opacity_model");
@@ -395,6 +461,23 @@ std::string ToJSON(const TransferFunctionFile& tf)
   {
     doc["opacity_model"] =
       f.GetOpacityModel() == pt::OpacityModel::LinearTau ? "linear-tau" : "vtk";
+  }
+  if (!tf.Isosurfaces.empty())
+  {
+    // [v, a] or [v, a, r, g, b]; a default opacity (--isosurface V) is
+    // written as the transfer function's at v, which it is.
+    std::vector<std::vector<double>> iso;
+    for (const IsosurfaceEntry& e : tf.Isosurfaces)
+    {
+      std::vector<double> entry{ e.Value,
+        e.Opacity >= 0.0 ? e.Opacity : std::min(std::max(f.Opacity(e.Value), 0.0), 1.0) };
+      if (e.Color[0] >= 0.0)
+      {
+        entry.insert(entry.end(), e.Color.begin(), e.Color.end());
+      }
+      iso.push_back(entry);
+    }
+    doc["isosurfaces"] = iso;
   }
   return DumpKeyPerLine(doc);
 }

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+class vtkPTReferenceRenderer;
+class vtkPTVolumeMapper;
 class vtkVolumeProperty;
 
 namespace ptrender
@@ -41,9 +43,19 @@ public:
  * points, unit distance, opacity model) and what the file adds to it, the
  * background and whether it named the opacity model.
  */
+/// One entry of tf.json's optional "isosurfaces": [v, a] or [v, a, r, g, b].
+struct IsosurfaceEntry
+{
+  double Value = 0.0;
+  double Opacity = -1.0;                         ///< negative: the transfer function's at v
+  std::array<double, 3> Color = { { -1, -1, -1 } }; ///< negative red: the transfer function's
+};
+
 struct TransferFunctionFile
 {
   pt::TransferFunction Function;
+  /// Embedded isosurfaces (README "Isosurfaces"); none: EmbeddedIsosurfaces off.
+  std::vector<IsosurfaceEntry> Isosurfaces;
   std::array<double, 3> Background = { { 0, 0, 0 } };
   bool HasOpacityModel = false; ///< the file (or --opacity-model) named one
 };
@@ -71,6 +83,14 @@ std::string ToJSON(const TransferFunctionFile& tf);
 std::string ToJSON(const Camera& camera);
 /// Writes text to a file. Throws Error(2, ...) when it cannot.
 void WriteTextFile(const std::string& path, const std::string& text);
+
+/**
+ * The isosurfaces of tf onto the property's isovalues and the mapper's (or
+ * the reference's) opacities and colours, EmbeddedIsosurfaces on when there
+ * are some (off otherwise).
+ */
+void ApplyIsosurfaces(const TransferFunctionFile& tf, vtkVolumeProperty* property, vtkPTVolumeMapper* mapper);
+void ApplyIsosurfaces(const TransferFunctionFile& tf, vtkVolumeProperty* property, vtkPTReferenceRenderer* reference);
 
 /// "vtk" -> 0 (OPACITY_MODEL_VTK), "linear-tau" -> 1, anything else -1.
 int OpacityModelFromName(const std::string& name);

@@ -151,6 +151,15 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
       : vtkPTVolumeMapper::OPACITY_MODEL_VTK);
   mapper->SynchronizeTimingOn();
   SelectScalars(mapper, mesh.Scalars, opt.Component);
+  // Embedded isosurfaces: tf.json's, then --isosurface's.
+  for (std::size_t i = 0; i + 1 < opt.Isosurfaces.size(); i += 2)
+  {
+    IsosurfaceEntry entry;
+    entry.Value = opt.Isosurfaces[i];
+    entry.Opacity = opt.Isosurfaces[i + 1];
+    this->TF.Isosurfaces.push_back(entry);
+  }
+  ApplyIsosurfaces(this->TF, this->Property, mapper);
   this->Volume->SetMapper(mapper);
   this->Volume->SetProperty(this->Property);
 

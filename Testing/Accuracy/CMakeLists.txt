@@ -125,7 +125,7 @@ if (NOT PT_BUILD_PTRENDER)
   return ()
 endif ()
 foreach (case IN ITEMS builtin raw_float scene_files frames background_grid cell_scalars components
-    errors blend shade)
+    errors blend shade isosurface)
   add_test(NAME Accuracy_ptrender_reference_${case}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTRenderReference.py"
       --ptrender "$<TARGET_FILE:ptrender>"

@@ -223,6 +223,57 @@ def case_shade(c):
               "%r: status %d, %r" % (bad, proc.returncode, proc.stderr))
 
 
+def case_isosurface(c):
+    """--isosurface V[:A] and tf.json's "isosurfaces" reach the mapper (both methods) and the
+    reference alike: the exact method's --raw within RAW_FLOAT_MAX_ERROR of the reference's,
+    the classic method's printed, each image not the plain one; --save-tf writes them back
+    (and reading that file gives the same image); NaN is one clear error (status 1); bad
+    values are refused (status 2)."""
+    plain = c.render("reference")[1].astype(np.float64)
+    tf = c.path("iso_tf.json")
+    c.run("--save-tf", tf, "--size", 8, 8, "--output", c.path("iso_save.png"))
+    doc = json.load(open(tf))
+    doc["isosurfaces"] = [[0.3, 0.4, 1.0, 0.3, 0.2]]
+    with open(tf, "w") as f:
+        json.dump(doc, f)
+    args = ("--tf", tf, "--isosurface", "0.55:0.5", "--isosurface", "0.8")
+    _, ref_raw, _ = c.render("reference", *args)
+    ref_raw = ref_raw.astype(np.float64)
+    check(np.abs(ref_raw - plain).max() > 0.05, "--isosurface: the reference's image is the plain one")
+    for method in ("exact", "classic"):
+        _, raw, _ = c.render(method, *args)
+        d = np.abs(raw.astype(np.float64) - ref_raw)
+        print("--isosurface: largest |%s - reference| RGB %.3e, A %.3e"
+              % (method, d[..., :3].max(), d[..., 3].max()))
+        check(np.all(np.isfinite(raw)), "--isosurface, %s: non-finite pixels" % method)
+        if method == "exact":
+            check(d.max() < RAW_FLOAT_MAX_ERROR, "--isosurface, exact: differs by %.3e >= %.1e"
+                  % (d.max(), RAW_FLOAT_MAX_ERROR))
+    saved = c.path("iso_saved_tf.json")
+    c.run(*args, "--save-tf", saved, "--size", 8, 8, "--output", c.path("iso_save2.png"))
+    doc = json.load(open(saved))
+    check(len(doc.get("isosurfaces", [])) == 3 and doc["isosurfaces"][1][:2] == [0.55, 0.5],
+          "--save-tf: isosurfaces %r" % doc.get("isosurfaces"))
+    _, again, _ = c.render("reference", "--tf", saved)
+    check(np.abs(again.astype(np.float64) - ref_raw).max() < 1e-6,
+          "--save-tf's isosurfaces do not give the same image")
+    proc = c.run("--method", "exact", "--isosurface", "nan", "--size", 16, 16,
+                 "--output", c.path("iso_nan.png"))
+    check(proc.returncode == 1 and "NaN" in proc.stderr and proc.stderr.count("NaN") == 1,
+          "--isosurface nan: status %d, %r" % (proc.returncode, proc.stderr))
+    for bad in (("--isosurface", "0.5:2"), ("--isosurface", "x"), ("--isosurface", "0.5:")):
+        proc = c.run(*bad)
+        check(proc.returncode == 2 and bad[0] in proc.stderr,
+              "%r: status %d, %r" % (bad, proc.returncode, proc.stderr))
+    bad_tf = c.path("iso_bad_tf.json")
+    doc["isosurfaces"] = [[0.5, 1.5]]
+    with open(bad_tf, "w") as f:
+        json.dump(doc, f)
+    proc = c.run("--tf", bad_tf)
+    check(proc.returncode == 2 and "isosurfaces" in proc.stderr,
+          "tf.json isosurfaces [[0.5, 1.5]]: status %d, %r" % (proc.returncode, proc.stderr))
+
+
 def case_frames(c):
     """--frames re-renders while orbiting; one JSON line on stdout."""
     proc = c.run("--method", "reference", "--frames", 2, "--size", 64, 48, "--output",
