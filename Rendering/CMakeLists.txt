@@ -11,6 +11,7 @@ set(sources
   ptCamera.cxx
   ptCoveringPolygon.cxx
   ptIsosurfaces.cxx
+  ptMarchingTetrahedron.cxx
   ptPixelCentres.cxx
   ptRayIntegration.cxx
   ptReferenceRenderer.cxx
@@ -24,6 +25,7 @@ set(headers
   ptCamera.h
   ptCoveringPolygon.h
   ptIsosurfaces.h
+  ptMarchingTetrahedron.h
   ptPixelCentres.h
   ptRayIntegration.h
   ptReferenceRenderer.h

@@ -3,6 +3,7 @@
 #include "ptABuffer.h"
 #include "ptFrameState.h"
 #include "ptGLError.h"
+#include "ptMarchingTetrahedron.h"
 #include "ptMeshCache.h"
 #include "ptOrderCheck.h"
 #include "ptPixelCentres.h"
@@ -212,20 +213,7 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
       double shadeScale[3] = { 1.0, 1.0, 1.0 }, shadeOffset[3] = { 0.0, 0.0, 0.0 };
       if (shaded && drawn)
       {
-        double gradient[3], ray[3];
-        TetraScalarGradient(world, scalar, gradient);
-        for (int k = 0; k < 3; ++k)
-        {
-          ray[k] = this->Parallel ? this->ViewDirection[k]
-                                  : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
-              this->CameraPosition[k];
-        }
-        const double length = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
-        for (int k = 0; k < 3 && length > 0.0; ++k)
-        {
-          ray[k] /= length;
-        }
-        shading.Factors(gradient, ray, shadeScale, shadeOffset);
+        this->CellLighting(world, scalar, shading, shadeScale, shadeOffset);
       }
       auto lit = [&](int k, double c) {
         return static_cast<float>(shadeScale[k] * c + shadeOffset[k]);
@@ -311,6 +299,10 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
     noPixel += localNoPixel;
   });
 
+  if (!frame.Isosurfaces.empty())
+  {
+    this->AddIsosurfaces(mesh, frame, first, last);
+  }
   // Keep only the triangles that exist, in order: empty slots cost the
   // rasterizer triangle setup even though they cover no pixel.
   std::size_t kept = 0;
@@ -337,6 +329,173 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   counts.Transparent += transparent;
   counts.NoPixelCentre += noPixel;
   return !this->Indices.empty();
+}
+
+// The unit ray from the eye to a cell's centroid (the view direction under
+// parallel projection).
+void ClassicPass::CellRay(const double world[4][3], double ray[3]) const
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    ray[k] = this->Parallel ? this->ViewDirection[k]
+                            : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
+        this->CameraPosition[k];
+  }
+  const double length = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
+  for (int k = 0; k < 3 && length > 0.0; ++k)
+  {
+    ray[k] /= length;
+  }
+}
+
+// One lighting for a whole cell: its constant gradient, the ray to its
+// centroid (ptShading.h).
+void ClassicPass::CellLighting(const double world[4][3], const double scalar[4],
+  const ShadingModel& shading, double scale[3], double offset[3]) const
+{
+  double gradient[3], ray[3];
+  TetraScalarGradient(world, scalar, gradient);
+  this->CellRay(world, ray);
+  shading.Factors(gradient, ray, scale, offset);
+}
+
+//------------------------------------------------------------------------------
+// Section 4's embedded isosurfaces for the classic method: each cell's
+// marching-tetrahedra polygons (ptMarchingTetrahedron.h), one triangle or
+// two a surface, drawn in the cell's slot of the visibility order after its
+// own triangles (the surface over the whole cell's volume: the classic
+// method does not split a cell), back to front among themselves (the
+// surfaces of one cell are parallel planes: by value, along the gradient's
+// component on the ray to the centroid). Colour and opacity are the
+// surface's, lit as the cell is. Cells behind the eye or outside the view
+// get none, as their volume.
+void ClassicPass::AddIsosurfaces(
+  const MeshCache& mesh, const FrameState& frame, vtkIdType first, vtkIdType last)
+{
+  const std::vector<Isosurface>& surfaces = frame.Isosurfaces;
+  const vtkIdType* order = frame.Order;
+  const ShadingModel& shading = frame.Shading;
+  const std::size_t batch = static_cast<std::size_t>(last - first);
+  const std::size_t cellVertices = batch * VerticesPerTetrahedron;
+  // The surfaces a slot's cell draws: [begin, end) of `surfaces` when its
+  // points are in front of the eye and not all outside one frustum plane.
+  auto crossings = [&](vtkIdType cell, double world[4][3], double scalar[4], std::size_t& begin,
+                     std::size_t& end) {
+    const vtkIdType* pts = &mesh.TetPoints[4 * cell];
+    begin = end = 0;
+    unsigned char outside = 0xff;
+    double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+    for (int v = 0; v < 4; ++v)
+    {
+      if (!this->InFront[pts[v]])
+      {
+        return;
+      }
+      outside &= this->Outcode[pts[v]];
+      scalar[v] = mesh.Scalars[pts[v]];
+      lo = std::min(lo, scalar[v]);
+      hi = std::max(hi, scalar[v]);
+      std::copy(&mesh.World[3 * pts[v]], &mesh.World[3 * pts[v]] + 3, world[v]);
+    }
+    if (!outside)
+    {
+      IsosurfaceCrossings(surfaces, lo, hi, begin, end);
+    }
+  };
+  // 1. Vertices and triangles per slot.
+  std::vector<std::uint32_t> vertexStart(batch + 1, 0), triangleStart(batch + 1, 0);
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+    double world[4][3], scalar[4], polygon[4][3];
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      std::size_t b, e;
+      crossings(order[slot], world, scalar, b, e);
+      std::uint32_t nv = 0, nt = 0;
+      for (std::size_t i = b; i < e; ++i)
+      {
+        const int n = MarchingTetrahedron(world, scalar, surfaces[i].Value, polygon);
+        nv += static_cast<std::uint32_t>(n);
+        nt += n >= 3 ? static_cast<std::uint32_t>(n - 2) : 0u;
+      }
+      vertexStart[slot - first + 1] = nv;
+      triangleStart[slot - first + 1] = nt;
+    }
+  });
+  for (std::size_t i = 0; i < batch; ++i)
+  {
+    vertexStart[i + 1] += vertexStart[i];
+    triangleStart[i + 1] += triangleStart[i];
+  }
+  if (triangleStart[batch] == 0)
+  {
+    return;
+  }
+  // 2. The polygons' vertices after the cells', and each slot's indices:
+  // the cell's, then its surfaces'.
+  this->Vertices.resize((cellVertices + vertexStart[batch]) * FloatsPerVertex);
+  if (this->Checking)
+  {
+    this->FrontBack.resize((cellVertices + vertexStart[batch]) * DepthFloatsPerVertex);
+  }
+  std::vector<std::uint32_t> indices(batch * IndicesPerTetrahedron + 3 * triangleStart[batch]);
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+    double world[4][3], scalar[4], polygon[4][3];
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      const std::size_t local = static_cast<std::size_t>(slot - first);
+      std::uint32_t* idx = &indices[local * IndicesPerTetrahedron + 3 * triangleStart[local]];
+      std::copy(&this->Indices[local * IndicesPerTetrahedron],
+        &this->Indices[local * IndicesPerTetrahedron] + IndicesPerTetrahedron, idx);
+      idx += IndicesPerTetrahedron;
+      if (vertexStart[local + 1] == vertexStart[local])
+      {
+        continue;
+      }
+      std::size_t b, e;
+      crossings(order[slot], world, scalar, b, e);
+      double scale[3] = { 1.0, 1.0, 1.0 }, offset[3] = { 0.0, 0.0, 0.0 };
+      if (shading.Enabled)
+      {
+        this->CellLighting(world, scalar, shading, scale, offset);
+      }
+      // Back to front: decreasing values when the scalar grows away from the eye.
+      double gradient[3], ray[3];
+      TetraScalarGradient(world, scalar, gradient);
+      this->CellRay(world, ray);
+      const bool descending = gradient[0] * ray[0] + gradient[1] * ray[1] + gradient[2] * ray[2] > 0.0;
+      std::uint32_t vertex = static_cast<std::uint32_t>(cellVertices + vertexStart[local]);
+      for (std::size_t j = b; j < e; ++j)
+      {
+        const Isosurface& iso = surfaces[descending ? e - 1 - (j - b) : j];
+        const int n = MarchingTetrahedron(world, scalar, iso.Value, polygon);
+        for (int i = 0; i < n; ++i)
+        {
+          float* out = &this->Vertices[(vertex + i) * FloatsPerVertex];
+          double ndc[3];
+          frame.View.Project(polygon[i], ndc);
+          for (int k = 0; k < 3; ++k)
+          {
+            out[k] = static_cast<float>(ndc[k]);
+            out[3 + k] = static_cast<float>(scale[k] * iso.Color[k] + offset[k]);
+          }
+          out[6] = static_cast<float>(iso.Opacity);
+          if (this->Checking)
+          {
+            float* depth = &this->FrontBack[(vertex + i) * DepthFloatsPerVertex];
+            depth[0] = depth[1] = this->ScreenLinear(this->LinearDepth(polygon[i]));
+          }
+        }
+        for (int t = 0; t + 2 < n; ++t)
+        {
+          *idx++ = vertex;
+          *idx++ = vertex + static_cast<std::uint32_t>(t + 1);
+          *idx++ = vertex + static_cast<std::uint32_t>(t + 2);
+        }
+        vertex += static_cast<std::uint32_t>(n);
+      }
+    }
+  });
+  this->Indices.swap(indices);
 }
 
 // Linear depth of a world point: along the view direction from the camera.

@@ -29,6 +29,7 @@ class vtkOpenGLVertexArrayObject;
 
 namespace pt
 {
+struct ShadingModel;
 
 class ClassicPass : public CellPass
 {
@@ -50,6 +51,11 @@ public:
 private:
   IntegrationForm Form = IntegrationForm::Exponential;
   double LinearDepth(const double world[3]) const;
+  void CellRay(const double world[4][3], double ray[3]) const;
+  void CellLighting(const double world[4][3], const double scalar[4], const ShadingModel& shading,
+    double scale[3], double offset[3]) const;
+  /// Section 4: the frame's isosurfaces as marching-tetrahedra polygons in the cells' slots.
+  void AddIsosurfaces(const MeshCache& mesh, const FrameState& frame, vtkIdType first, vtkIdType last);
   float ScreenLinear(double depth) const;
 
   // Per frame, per point (ProjectPoints).
