@@ -118,6 +118,22 @@ foreach (case IN ITEMS
     TIMEOUT 600)
 endforeach ()
 
+# Opaque isosurfaces are the classic isosurface rendering: two nested ones in a
+# transparent volume, both methods, against vtkContourFilter's polygons drawn
+# by VTK, every pixel's surface within one pixel (TestOpaqueIsosurfaces.py).
+foreach (scene IN ITEMS builtin fertility)
+  add_test(NAME Accuracy_opaque_isosurfaces_${scene}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestOpaqueIsosurfaces.py"
+      --output-dir "${PT_TEST_OUTPUT_DIR}/Accuracy"
+      --data-dir "${PT_DATA_DIR}"
+      ${scene})
+  set_tests_properties(Accuracy_opaque_isosurfaces_${scene} PROPERTIES
+    ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
+    SKIP_RETURN_CODE 125
+    LABELS "accuracy"
+    TIMEOUT 600)
+endforeach ()
+
 # ptrender --method reference: the same scene through the reference, its
 # --raw (A = 1 - T) and PNG, --frames, and agreement with the exact method
 # (raw_float: the two --raw in float).
