@@ -153,6 +153,8 @@ struct vtkPTVolumeMapper::Internals
   bool WarnedNoABuffer = false;
   std::string ShadingWarning; // said once per distinct text (pt::MakeShading)
   pt::IsosurfaceStyle IsosurfaceStyle; // SetIsosurfaceOpacity, SetIsosurfaceColor
+  std::vector<double> IsosurfaceValues; // SetIsosurfaceValue (OwnIsosurfaceValues)
+  bool OwnIsosurfaceValues = false;     // SetNumberOfIsosurfaces >= 0
   std::string IsosurfaceError;         // said once per distinct text (pt::MakeIsosurfaces)
   std::string LastInputError; // InputError: the message and the state it was said in
   vtkNew<vtkImageData> VolumeImage; // CaptureVolumeImage: the float buffer read back
@@ -1364,9 +1366,12 @@ void vtkPTVolumeMapper::MakeIsosurfaces(vtkVolume* vol, pt::FrameState& frame)
   frame.Isosurfaces.clear();
   std::vector<pt::Isosurface> surfaces;
   std::string error;
-  if (!pt::MakeIsosurfaces(vol->GetProperty()->GetIsoSurfaceValues(), impl.Mesh.Transfer,
-        impl.IsosurfaceStyle, surfaces, error) &&
-    error != impl.IsosurfaceError)
+  const bool made = impl.OwnIsosurfaceValues
+    ? pt::MakeIsosurfaces(
+        impl.IsosurfaceValues, impl.Mesh.Transfer, impl.IsosurfaceStyle, surfaces, error)
+    : pt::MakeIsosurfaces(vol->GetProperty()->GetIsoSurfaceValues(), impl.Mesh.Transfer,
+        impl.IsosurfaceStyle, surfaces, error);
+  if (!made && error != impl.IsosurfaceError)
   {
     vtkErrorMacro("Isosurfaces: " << error << ".");
   }
@@ -1431,6 +1436,46 @@ void vtkPTVolumeMapper::RemoveAllIsosurfaceStyles()
   this->Modified();
 }
 
+void vtkPTVolumeMapper::SetNumberOfIsosurfaces(int number)
+{
+  Internals& impl = *this->Impl;
+  impl.OwnIsosurfaceValues = number >= 0;
+  impl.IsosurfaceValues.resize(static_cast<std::size_t>(std::max(number, 0)), 0.0);
+  this->Modified();
+}
+
+int vtkPTVolumeMapper::GetNumberOfIsosurfaces()
+{
+  return this->Impl->OwnIsosurfaceValues ? static_cast<int>(this->Impl->IsosurfaceValues.size())
+                                         : -1;
+}
+
+void vtkPTVolumeMapper::SetIsosurfaceValue(int index, double value)
+{
+  Internals& impl = *this->Impl;
+  if (index < 0)
+  {
+    return;
+  }
+  if (!impl.OwnIsosurfaceValues || static_cast<std::size_t>(index) >= impl.IsosurfaceValues.size())
+  {
+    // As vtkContourValues::SetValue: the list grows to hold the index.
+    impl.OwnIsosurfaceValues = true;
+    impl.IsosurfaceValues.resize(std::max(impl.IsosurfaceValues.size(), static_cast<std::size_t>(index) + 1), 0.0);
+  }
+  impl.IsosurfaceValues[index] = value;
+  this->Modified();
+}
+
+double vtkPTVolumeMapper::GetIsosurfaceValue(int index)
+{
+  const Internals& impl = *this->Impl;
+  return impl.OwnIsosurfaceValues && index >= 0 &&
+      static_cast<std::size_t>(index) < impl.IsosurfaceValues.size()
+    ? impl.IsosurfaceValues[index]
+    : 0.0;
+}
+
 //------------------------------------------------------------------------------
 void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -1454,7 +1499,10 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << (GetBlendModeName(this->BlendMode) ? GetBlendModeName(this->BlendMode) : "unsupported")
      << " (" << this->BlendMode << "), AverageIPScalarRange: " << this->AverageIPScalarRange[0]
      << " " << this->AverageIPScalarRange[1] << "\n";
-  os << indent << "EmbeddedIsosurfaces: " << this->EmbeddedIsosurfaces << "\n";
+  os << indent << "EmbeddedIsosurfaces: " << this->EmbeddedIsosurfaces
+     << ", NumberOfIsosurfaces: "
+     << (this->Impl->OwnIsosurfaceValues ? static_cast<int>(this->Impl->IsosurfaceValues.size()) : -1)
+     << " (-1: the property's)\n";
   os << indent << "DefaultIsosurfaceOpacity: " << this->Impl->IsosurfaceStyle.DefaultOpacity
      << " (negative: the scalar opacity at each isovalue)\n";
   os << indent << "Shade: " << this->Shade << " (-1: the volume property's), ShadeAmbient: "

@@ -206,6 +206,19 @@ public:
   void SetIsosurfaceColor(int index, double r, double g, double b);
   void GetIsosurfaceColor(int index, double rgb[3]);
   void RemoveAllIsosurfaceStyles();
+  /**
+   * The mapper's own isovalues, instead of the property's, as ParaView's
+   * image Volume representation sets them on its property
+   * (vtkImageVolumeRepresentation::SetNumberOfIsosurfaces,
+   * SetIsosurfaceValue): ParaView 5.11's unstructured Volume
+   * representation has none, so the plugin's panel ("Isosurface Values")
+   * sets these. NumberOfIsosurfaces -1 (default): the property's values;
+   * 0 or more: these.
+   */
+  void SetNumberOfIsosurfaces(int number);
+  int GetNumberOfIsosurfaces();
+  void SetIsosurfaceValue(int index, double value);
+  double GetIsosurfaceValue(int index);
   ///@}
 
   /**

@@ -522,6 +522,62 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
         </Hints>
       </DoubleVectorProperty>
+      <!-- Embedded isosurfaces (vtkPTVolumeMapper::SetEmbeddedIsosurfaces):
+           ParaView 5.11's unstructured Volume representation has no
+           isosurface values (its image one has, IsosurfaceValues, for its
+           Isosurface blend mode), so the values are the mapper's own
+           (SetNumberOfIsosurfaces and SetIsosurfaceValue, the commands of
+           vtkImageVolumeRepresentation's), with an opacity for all. -->
+      <IntVectorProperty name="EmbeddedIsosurfaces"
+                         label="Isosurfaces"
+                         command="SetEmbeddedIsosurfaces"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Draw the Isosurface Values as surfaces embedded in the volume:
+          where a pixel's ray crosses a value, the colour map's colour at
+          that value is composited there with the Isosurface Opacity,
+          between the volume in front and the volume behind (the paper's
+          transparent isosurfaces). Exact with the Exact method, marching
+          tetrahedra with Classic. Composite blend mode only. Python:
+          display.EmbeddedIsosurfaces = 1.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="IsosurfaceValues"
+                            label="Isosurface Values"
+                            command="SetIsosurfaceValue"
+                            set_number_command="SetNumberOfIsosurfaces"
+                            number_of_elements="0"
+                            number_of_elements_per_command="1"
+                            repeat_command="1"
+                            use_index="1">
+        <Documentation>
+          The scalar values of the embedded isosurfaces, as the image
+          Volume representation's Isosurface Values. A value outside the
+          data's range draws nothing; NaN is an error. Python:
+          display.IsosurfaceValues = [v1, v2].
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="EmbeddedIsosurfaces" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="IsosurfaceOpacity"
+                            label="Isosurface Opacity"
+                            command="SetDefaultIsosurfaceOpacity"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="-1" max="1" />
+        <Documentation>
+          The opacity of every embedded isosurface, from 0 (not drawn) to
+          1 (opaque: the classic isosurface rendering); -1 takes the
+          opacity map's value at each isovalue, as VTK's isosurface blend
+          does.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="EmbeddedIsosurfaces" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
     </Proxy>
 
     <!-- Server side of the mode's registration: see the comment at the top
@@ -681,6 +737,26 @@
               <Property name="ShadeDiffuse" />
               <Property name="ShadeSpecular" />
               <Property name="ShadeSpecularPower" />
+              <Hints>
+                <PropertyWidgetDecorator type="CompositeDecorator">
+                  <Expression type="and">
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="Representation"
+                                             value="Volume" />
+                    <PropertyWidgetDecorator type="GenericDecorator"
+                                             mode="visibility"
+                                             property="SelectMapper"
+                                             value="Projected Tetrahedra (Shirley-Tuchman)" />
+                  </Expression>
+                </PropertyWidgetDecorator>
+              </Hints>
+            </PropertyGroup>
+            <!-- Embedded isosurfaces: a group of their own. -->
+            <PropertyGroup label="Volume Isosurfaces">
+              <Property name="EmbeddedIsosurfaces" />
+              <Property name="IsosurfaceValues" />
+              <Property name="IsosurfaceOpacity" />
               <Hints>
                 <PropertyWidgetDecorator type="CompositeDecorator">
                   <Expression type="and">

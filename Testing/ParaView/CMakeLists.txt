@@ -133,6 +133,20 @@ set_tests_properties(ParaViewPTShade PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
   TIMEOUT 300)
 
+# ParaViewPTIsosurfaces: the plugin's Isosurfaces, Isosurface Values and
+# Isosurface Opacity reach the mapper, change the image, and give what the
+# Python API (the vtkVolumeProperty's isovalues) gives, both methods, and the
+# exact method the reference's image, within 1/255.
+add_test(NAME ParaViewPTIsosurfaces
+  COMMAND "${pt_pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPTIsosurfaces.py"
+    --plugin "$<TARGET_FILE:ProjectedTetrahedra>"
+    -T "${PT_TEST_OUTPUT_DIR}")
+set_tests_properties(ParaViewPTIsosurfaces PROPERTIES
+  LABELS "paraview;rendering"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PT_PYTHON_SITE}"
+  FAIL_REGULAR_EXPRESSION "ERR\\|;WARN\\|;Traceback"
+  TIMEOUT 300)
+
 # ParaViewPTClientServer: a pvserver started by the test on a free localhost
 # port and a pvpython client, for the plugin loaded on both sides (renders
 # with our mode), on the server only and on the client only (no crash, the
