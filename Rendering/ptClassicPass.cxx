@@ -368,9 +368,9 @@ void ClassicPass::CellLighting(const double world[4][3], const double scalar[4],
 // surfaces of one cell are parallel planes: by value, along the gradient's
 // component on the ray to the centroid). Colour and opacity are the
 // surface's, lit as the cell is. Cells behind the eye or outside the view
-// get none, as their volume.
+// get none, as their volume. Their triangles count as drawn.
 void ClassicPass::AddIsosurfaces(
-  const MeshCache& mesh, const FrameState& frame, vtkIdType first, vtkIdType last)
+  const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last)
 {
   const std::vector<Isosurface>& surfaces = frame.Isosurfaces;
   const vtkIdType* order = frame.Order;
@@ -430,6 +430,7 @@ void ClassicPass::AddIsosurfaces(
   {
     return;
   }
+  frame.Counts.TrianglesDrawn += static_cast<vtkIdType>(triangleStart[batch]);
   // 2. The polygons' vertices after the cells', and each slot's indices:
   // the cell's, then its surfaces'.
   this->Vertices.resize((cellVertices + vertexStart[batch]) * FloatsPerVertex);

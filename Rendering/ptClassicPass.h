@@ -55,7 +55,7 @@ private:
   void CellLighting(const double world[4][3], const double scalar[4], const ShadingModel& shading,
     double scale[3], double offset[3]) const;
   /// Section 4: the frame's isosurfaces as marching-tetrahedra polygons in the cells' slots.
-  void AddIsosurfaces(const MeshCache& mesh, const FrameState& frame, vtkIdType first, vtkIdType last);
+  void AddIsosurfaces(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last);
   float ScreenLinear(double depth) const;
 
   // Per frame, per point (ProjectPoints).
