@@ -10,6 +10,8 @@ set(classes
 set(sources
   ptCamera.cxx
   ptCoveringPolygon.cxx
+  ptIsosurfaces.cxx
+  ptMarchingTetrahedron.cxx
   ptPixelCentres.cxx
   ptRayIntegration.cxx
   ptReferenceRenderer.cxx
@@ -22,6 +24,8 @@ set(sources
 set(headers
   ptCamera.h
   ptCoveringPolygon.h
+  ptIsosurfaces.h
+  ptMarchingTetrahedron.h
   ptPixelCentres.h
   ptRayIntegration.h
   ptReferenceRenderer.h
@@ -75,7 +79,8 @@ set(shader_files
   glsl/ptCellRayFS.glsl
   glsl/ptIntensityFS.glsl
   glsl/ptIntensityResolveFS.glsl
-  glsl/ptShadingFS.glsl)
+  glsl/ptShadingFS.glsl
+  glsl/ptIsosurfacesFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

@@ -3,6 +3,7 @@
 #include "ptABuffer.h"
 #include "ptFrameState.h"
 #include "ptGLError.h"
+#include "ptMarchingTetrahedron.h"
 #include "ptMeshCache.h"
 #include "ptOrderCheck.h"
 #include "ptPixelCentres.h"
@@ -185,6 +186,155 @@ vtkShaderProgram* ClassicPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCa
   return program;
 }
 
+// The unit ray from the eye to a cell's centroid (the view direction under
+// parallel projection).
+void ClassicPass::CellRay(const double world[4][3], double ray[3]) const
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    ray[k] = this->Parallel ? this->ViewDirection[k]
+                            : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
+        this->CameraPosition[k];
+  }
+  const double length = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
+  for (int k = 0; k < 3 && length > 0.0; ++k)
+  {
+    ray[k] /= length;
+  }
+}
+
+// One lighting for a whole cell: its constant gradient, the ray to its
+// centroid (ptShading.h).
+void ClassicPass::CellLighting(const double world[4][3], const double scalar[4],
+  const ShadingModel& shading, double scale[3], double offset[3]) const
+{
+  double gradient[3], ray[3];
+  TetraScalarGradient(world, scalar, gradient);
+  this->CellRay(world, ray);
+  shading.Factors(gradient, ray, scale, offset);
+}
+
+//------------------------------------------------------------------------------
+// Section 4's embedded isosurfaces for the classic method: each cell's
+// marching-tetrahedra polygons (ptMarchingTetrahedron.h), one triangle or
+// two a surface, drawn in the cell's slot of the visibility order after its
+// own triangles (the surface over the whole cell's volume: the classic
+// method does not split a cell), back to front among themselves (the
+// surfaces of one cell are parallel planes: by value, along the gradient's
+// component on the ray to the centroid). Colour and opacity are the
+// surface's, lit as the cell is. Cells behind the eye or outside the view
+// get none, as their volume. Their triangles count as drawn.
+// CountIsosurfaces: each slot's polygon vertices and triangles, as prefix
+// sums over the batch (IsoVertexStart, IsoTriangleStart); false when the
+// batch has none.
+bool ClassicPass::CountIsosurfaces(
+  const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last)
+{
+  const std::vector<Isosurface>& surfaces = frame.Isosurfaces;
+  const vtkIdType* order = frame.Order;
+  const std::size_t batch = static_cast<std::size_t>(last - first);
+  this->IsoVertexStart.assign(batch + 1, 0);
+  this->IsoTriangleStart.assign(batch + 1, 0);
+  vtkSMPTools::For(first, last, [&](vtkIdType begin, vtkIdType end) {
+    double world[4][3], scalar[4], polygon[4][3];
+    for (vtkIdType slot = begin; slot < end; ++slot)
+    {
+      const vtkIdType* pts = &mesh.TetPoints[4 * order[slot]];
+      bool inFront = true;
+      unsigned char outcode = 0xff;
+      for (int v = 0; v < 4; ++v)
+      {
+        const ProjectedPoint& q = this->Points[static_cast<std::size_t>(pts[v])];
+        inFront = inFront && q.InFront;
+        outcode &= q.Outcode;
+        std::copy(q.World, q.World + 3, world[v]);
+        scalar[v] = q.Scalar;
+      }
+      std::size_t b = 0, e = 0;
+      if (inFront && !outcode)
+      {
+        IsosurfaceCrossings(surfaces, *std::min_element(scalar, scalar + 4),
+          *std::max_element(scalar, scalar + 4), b, e);
+      }
+      std::uint32_t nv = 0, nt = 0;
+      for (std::size_t i = b; i < e; ++i)
+      {
+        const int n = MarchingTetrahedron(world, scalar, surfaces[i].Value, polygon);
+        nv += static_cast<std::uint32_t>(n);
+        nt += n >= 3 ? static_cast<std::uint32_t>(n - 2) : 0u;
+      }
+      const std::size_t local = static_cast<std::size_t>(slot - first);
+      this->IsoVertexStart[local + 1] = nv;
+      this->IsoTriangleStart[local + 1] = nt;
+    }
+  });
+  for (std::size_t i = 0; i < batch; ++i)
+  {
+    this->IsoVertexStart[i + 1] += this->IsoVertexStart[i];
+    this->IsoTriangleStart[i + 1] += this->IsoTriangleStart[i];
+  }
+  frame.Counts.TrianglesDrawn += static_cast<vtkIdType>(this->IsoTriangleStart[batch]);
+  return this->IsoTriangleStart[batch] > 0;
+}
+
+// The polygons of the cell in slot `local` (world, scalar: its points),
+// which CountIsosurfaces found crossed: their vertices from
+// IsoVertexStart[local] on after the batch's `cellVertices` own ones (the
+// first drawn as vertex firstCellVertex + cellVertices), their triangles
+// into idx. Returns the number of indices written.
+std::uint32_t ClassicPass::EmitIsosurfaces(const FrameState& frame, const double world[4][3],
+  const double scalar[4], std::size_t local, std::size_t cellVertices,
+  std::uint32_t firstCellVertex, std::uint32_t* idx)
+{
+  const std::vector<Isosurface>& surfaces = frame.Isosurfaces;
+  std::size_t b = 0, e = 0;
+  IsosurfaceCrossings(surfaces, *std::min_element(scalar, scalar + 4),
+    *std::max_element(scalar, scalar + 4), b, e);
+  double scale[3] = { 1.0, 1.0, 1.0 }, offset[3] = { 0.0, 0.0, 0.0 };
+  if (frame.Shading.Enabled)
+  {
+    this->CellLighting(world, scalar, frame.Shading, scale, offset);
+  }
+  // Back to front: decreasing values when the scalar grows away from the eye.
+  double gradient[3], ray[3], polygon[4][3];
+  TetraScalarGradient(world, scalar, gradient);
+  this->CellRay(world, ray);
+  const bool descending = gradient[0] * ray[0] + gradient[1] * ray[1] + gradient[2] * ray[2] > 0.0;
+  std::size_t vertex = cellVertices + this->IsoVertexStart[local];
+  std::uint32_t written = 0;
+  for (std::size_t j = b; j < e; ++j)
+  {
+    const Isosurface& iso = surfaces[descending ? e - 1 - (j - b) : j];
+    const int n = MarchingTetrahedron(world, scalar, iso.Value, polygon);
+    for (int i = 0; i < n; ++i)
+    {
+      float* out = &this->Vertices[(vertex + i) * FloatsPerVertex];
+      double ndc[3];
+      frame.View.Project(polygon[i], ndc);
+      for (int k = 0; k < 3; ++k)
+      {
+        out[k] = static_cast<float>(ndc[k]);
+        out[3 + k] = static_cast<float>(scale[k] * iso.Color[k] + offset[k]);
+      }
+      out[6] = static_cast<float>(iso.Opacity);
+      if (this->Checking)
+      {
+        float* depth = &this->FrontBack[(vertex + i) * DepthFloatsPerVertex];
+        depth[0] = depth[1] = this->ScreenLinear(this->LinearDepth(polygon[i]));
+      }
+    }
+    const std::uint32_t v0 = firstCellVertex + static_cast<std::uint32_t>(vertex);
+    for (int t = 0; t + 2 < n; ++t)
+    {
+      idx[written++] = v0;
+      idx[written++] = v0 + static_cast<std::uint32_t>(t + 1);
+      idx[written++] = v0 + static_cast<std::uint32_t>(t + 2);
+    }
+    vertex += static_cast<std::size_t>(n);
+  }
+  return written;
+}
+
 //------------------------------------------------------------------------------
 // Sections 2.2 to 2.5 for the cells in slots [first, last) of the visibility
 // order: classify, decompose around the thick point, integrate at the thick
@@ -211,6 +361,26 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   this->ChunkIndices.assign(static_cast<std::size_t>(numChunks), 0);
   const bool checking = this->Checking;
   this->FrontBack.resize(checking ? cells * cellVertices * DepthFloatsPerVertex : 0);
+  // Section 4's isosurfaces: each slot's polygons counted first, so that
+  // every chunk knows where they go: their vertices after the cells' own,
+  // their triangles in the chunk's stretch of Indices right after their
+  // cell's.
+  const bool isosurfaces =
+    !frame.Isosurfaces.empty() && this->CountIsosurfaces(mesh, frame, first, last);
+  if (isosurfaces)
+  {
+    const std::size_t vertices = cells * cellVertices + this->IsoVertexStart[cells];
+    this->Vertices.resize(vertices * FloatsPerVertex);
+    this->FrontBack.resize(checking ? vertices * DepthFloatsPerVertex : 0);
+    this->Indices.resize(cells * IndicesPerTetrahedron + 3 * this->IsoTriangleStart[cells]);
+  }
+  this->ChunkIndexStart.resize(static_cast<std::size_t>(numChunks));
+  for (vtkIdType c = 0; c < numChunks; ++c)
+  {
+    const std::size_t slot = static_cast<std::size_t>(c * CellsPerChunk);
+    this->ChunkIndexStart[static_cast<std::size_t>(c)] =
+      slot * IndicesPerTetrahedron + (isosurfaces ? 3 * this->IsoTriangleStart[slot] : 0);
+  }
 
   std::atomic<vtkIdType> triangles(0), behindEye(0), degenerate(0), transparent(0), outside(0),
     noPixel(0);
@@ -230,8 +400,7 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
       const vtkIdType begin = first + chunk * CellsPerChunk;
       const vtkIdType end = std::min(last, begin + CellsPerChunk);
       // This chunk's triangles, in order, from the start of its stretch.
-      std::uint32_t* idx =
-        &this->Indices[static_cast<std::size_t>(begin - first) * IndicesPerTetrahedron];
+      std::uint32_t* idx = &this->Indices[this->ChunkIndexStart[static_cast<std::size_t>(chunk)]];
       std::uint32_t numIndices = 0;
       for (vtkIdType slot = begin; slot < end; ++slot)
       {
@@ -325,21 +494,7 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
         double shadeScale[3] = { 1.0, 1.0, 1.0 }, shadeOffset[3] = { 0.0, 0.0, 0.0 };
         if (shaded && drawn)
         {
-          double gradient[3], ray[3];
-          TetraScalarGradient(world, scalar, gradient);
-          for (int k = 0; k < 3; ++k)
-          {
-            ray[k] = this->Parallel
-              ? this->ViewDirection[k]
-              : 0.25 * (world[0][k] + world[1][k] + world[2][k] + world[3][k]) -
-                this->CameraPosition[k];
-          }
-          const double length = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
-          for (int k = 0; k < 3 && length > 0.0; ++k)
-          {
-            ray[k] /= length;
-          }
-          shading.Factors(gradient, ray, shadeScale, shadeOffset);
+          this->CellLighting(world, scalar, shading, shadeScale, shadeOffset);
         }
         auto lit = [&](int k, double c) {
           return static_cast<float>(shadeScale[k] * c + shadeOffset[k]);
@@ -434,6 +589,11 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
           }
           localTriangles += projected.NumberOfTriangles;
         }
+        if (isosurfaces && this->IsoTriangleStart[local + 1] > this->IsoTriangleStart[local])
+        {
+          numIndices += this->EmitIsosurfaces(frame, world, scalar, local,
+            cells * cellVertices, firstCellVertex, idx + numIndices);
+        }
       }
       this->ChunkIndices[static_cast<std::size_t>(chunk)] = numIndices;
     }
@@ -490,11 +650,12 @@ bool ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, v
   // Room for a full batch, so that the allocation lasts.
   const std::size_t batchVertices = static_cast<std::size_t>(CellsPerBatch) *
     (this->SharedCorners ? 1 : VerticesPerTetrahedron);
-  const std::size_t cellFloats = batchVertices * FloatsPerVertex;
-  const std::size_t depthBytes =
-    (pointDepthFloats + batchVertices * DepthFloatsPerVertex) * floatBytes;
-  const std::size_t indexBytes =
-    static_cast<std::size_t>(CellsPerBatch) * IndicesPerTetrahedron * sizeof(std::uint32_t);
+  // (Isosurfaces add vertices and triangles beyond it.)
+  const std::size_t cellFloats = std::max(batchVertices * FloatsPerVertex, this->Vertices.size());
+  const std::size_t depthBytes = (pointDepthFloats +
+    std::max(batchVertices * DepthFloatsPerVertex, this->FrontBack.size())) * floatBytes;
+  const std::size_t indexBytes = std::max(static_cast<std::size_t>(CellsPerBatch) *
+      IndicesPerTetrahedron, this->Indices.size()) * sizeof(std::uint32_t);
   const std::size_t totalBytes = (pointFloats + cellFloats) * floatBytes + indexBytes +
     (this->Checking ? depthBytes : 0);
 
@@ -517,7 +678,7 @@ bool ClassicPass::DrawBatch(vtkShaderProgram* program, const ABuffer* abuffer, v
       glBufferSubData(GL_ELEMENT_ARRAY_BUFFER,
         static_cast<GLintptr>(offset * sizeof(std::uint32_t)),
         static_cast<GLsizeiptr>(n * sizeof(std::uint32_t)),
-        &this->Indices[c * CellsPerChunk * IndicesPerTetrahedron]);
+        &this->Indices[this->ChunkIndexStart[c]]);
       offset += n;
     }
   }

@@ -38,6 +38,7 @@ class vtkOpenGLVertexArrayObject;
 
 namespace pt
 {
+struct ShadingModel;
 
 class ClassicPass : public CellPass
 {
@@ -59,6 +60,15 @@ public:
 private:
   IntegrationForm Form = IntegrationForm::Exponential;
   double LinearDepth(const double world[3]) const;
+  void CellRay(const double world[4][3], double ray[3]) const;
+  void CellLighting(const double world[4][3], const double scalar[4], const ShadingModel& shading,
+    double scale[3], double offset[3]) const;
+  /// Section 4: the frame's isosurfaces as marching-tetrahedra polygons in
+  /// the cells' slots (ptClassicPass.cxx).
+  bool CountIsosurfaces(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last);
+  std::uint32_t EmitIsosurfaces(const FrameState& frame, const double world[4][3],
+    const double scalar[4], std::size_t local, std::size_t cellVertices,
+    std::uint32_t firstCellVertex, std::uint32_t* idx);
   float ScreenLinear(double depth) const;
 
   // Per frame, per point (ProjectPoints): all that a cell reads of its
@@ -88,10 +98,17 @@ private:
   bool Checking = false; // this drawing checks the order (ptOrderCheck.h)
   // One batch of triangles (CellsPerBatch cells), made a chunk of cells at
   // a time in parallel: chunk c's triangles are the first
-  // ChunkIndices[c] entries of Indices from c * CellsPerChunk * 12 on.
-  std::vector<float> Vertices;  // the cells' own vertices
+  // ChunkIndices[c] entries of Indices from ChunkIndexStart[c] on
+  // (c * CellsPerChunk * 12, plus room for the isosurfaces' triangles of
+  // the slots before it).
+  std::vector<float> Vertices;  // the cells' own vertices, then the isosurfaces'
   std::vector<std::uint32_t> Indices;
   std::vector<std::uint32_t> ChunkIndices;
+  std::vector<std::size_t> ChunkIndexStart;
+  // Isosurfaces: prefix sums over the batch's slots of their polygons'
+  // vertices and triangles (CountIsosurfaces).
+  std::vector<std::uint32_t> IsoVertexStart;
+  std::vector<std::uint32_t> IsoTriangleStart;
   std::size_t IndexCount = 0;   // over the chunks
   std::vector<float> FrontBack; // checking: front and back depth per cell vertex
   std::size_t VBOCapacity = 0, IBOCapacity = 0, DepthCapacity = 0; // bytes
