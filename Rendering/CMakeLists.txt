@@ -13,6 +13,7 @@ set(sources
   ptIsosurfaces.cxx
   ptMarchingTetrahedron.cxx
   ptPixelCentres.cxx
+  ptPointGradients.cxx
   ptRayIntegration.cxx
   ptReferenceRenderer.cxx
   ptShading.cxx
@@ -27,6 +28,7 @@ set(headers
   ptIsosurfaces.h
   ptMarchingTetrahedron.h
   ptPixelCentres.h
+  ptPointGradients.h
   ptRayIntegration.h
   ptReferenceRenderer.h
   ptShading.h

@@ -7,6 +7,7 @@
 #include "ptGLError.h"
 #include "ptMeshCache.h"
 #include "ptPixelCentres.h"
+#include "ptPointGradients.h"
 #include "ptTetraClassification.h"
 #include "ptTetraGeometry.h"
 
@@ -340,15 +341,21 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   // llvmpipe: 22.4 million cells; creating a larger one crashes it), at
   // most MaxCellChunks of them: a larger mesh is refused, with one error
   // per mesh.
+  // Shading: the exact method's own shader only (the intensity modes are
+  // not lit, as in VTK). The smoothed gradient (ptPointGradients.h) takes
+  // 3 texels more a cell: an affine map of the position, as the scalar.
+  const bool shaded = !this->FragmentShader && frame.Shading.Enabled;
+  const bool smoothed = shaded && frame.Shading.SmoothedGradient;
+  const vtkIdType texelsPerCell = smoothed ? 9 : 6;
   GLint maxTexels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  const vtkIdType cellsPerChunk = maxTexels > 0 ? maxTexels / 6 : VTK_INT_MAX / 6;
+  const vtkIdType cellsPerChunk = maxTexels > 0 ? maxTexels / texelsPerCell : VTK_INT_MAX / texelsPerCell;
   const vtkIdType numCells = mesh.GetNumberOfCells();
   if (numCells > MaxCellChunks * cellsPerChunk)
   {
     if (this->RefusedMesh != mesh.MeshBuiltFrom)
     {
-      vtkErrorWithObjectMacro(owner, "The exact method keeps 6 texels a tetrahedron in at most "
+      vtkErrorWithObjectMacro(owner, "The exact method keeps " << texelsPerCell << " texels a tetrahedron in at most "
           << MaxCellChunks << " texture buffers of this OpenGL's limit of " << maxTexels
           << " texels (" << MaxCellChunks * cellsPerChunk << " tetrahedra); this mesh has "
           << numCells << ". Render it with the classic method.");
@@ -367,8 +374,12 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   {
     this->Uploaded = false;
   }
+  if (smoothed != this->UploadedSmoothed)
+  {
+    this->Uploaded = false;
+  }
   if ((this->GeometryBuiltFrom != mesh.WorldBuiltFrom || !this->Uploaded) &&
-    !this->UploadCells(renWin, mesh, owner, isosurfacesDrawn))
+    !this->UploadCells(renWin, mesh, owner, isosurfacesDrawn, smoothed))
   {
     return nullptr;
   }
@@ -393,13 +404,13 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   const std::string isosurfaceDefine =
     isosurfaces > 0 ? "#define PT_ISOSURFACES " + std::to_string(isosurfaces) + "\n" : "";
   vtkShaderProgram::Substitute(fragment, "//PT::CellRay::Dec",
-    "#define PT_CELL_CHUNKS " + std::to_string(std::max(1, this->NumberOfChunks)) + "\n" +
+    "#define PT_CELL_CHUNKS " + std::to_string(std::max(1, this->NumberOfChunks)) +
+      "\n#define PT_CELL_TEXELS " + std::to_string(texelsPerCell) + "\n" +
+      (smoothed ? "#define PT_SMOOTH_GRADIENT 1\n" : "") +
       (this->LinearTau ? "#define PT_LINEAR_TAU 1\n" : "") +
       (frame.OpaqueScene ? "#define PT_SCENE_DEPTH 1\n" : "") + isosurfaceDefine + ptCellRayFS);
   vtkShaderProgram::Substitute(fragment, "//PT::Isosurfaces::Dec",
     isosurfaces > 0 ? std::string(ptIsosurfacesFS) : std::string("\n"));
-  // Shading: the exact method's own shader only (the intensity modes are not lit, as in VTK).
-  const bool shaded = !this->FragmentShader && frame.Shading.Enabled;
   // The lighting path and the number of lights are compiled in (llvmpipe
   // runs every branch of every fragment): one program per light count.
   vtkShaderProgram::Substitute(fragment, "//PT::Shading::Dec",
@@ -473,8 +484,8 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
 // Mesh data, once per mesh and model matrix: per cell its centroid
 // relative to the mesh centre, and its planes and scalar gradient relative
 // to the centroid (single precision stays accurate for thin cells).
-bool ExactPass::UploadCells(
-  vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner, bool interiorFaces)
+bool ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh,
+  vtkObject* owner, bool interiorFaces, bool smoothed)
 {
   // Isosurfaces: which of each cell's faces it shares with another cell
   // (bit k: face k, opposite vertex k), once per mesh; only there does a
@@ -540,6 +551,32 @@ bool ExactPass::UploadCells(
     this->ScalarRange[1] = sHi;
     this->TransferBuiltFrom = 0; // its scalars must move with the mapping
   }
+  // The smoothed gradient: per point (ptPointGradients.h), in the GPU's
+  // scalar units (a positive scale: the same normals).
+  std::vector<double> pointGradients;
+  if (smoothed)
+  {
+    PointGradientAccumulator accumulator;
+    accumulator.Reset(numPoints);
+    for (vtkIdType c = 0; c < numTets; ++c)
+    {
+      const vtkIdType* pts = &mesh.TetPoints[4 * c];
+      std::int64_t ids[4];
+      double p[4][3], sv[4];
+      for (int v = 0; v < 4; ++v)
+      {
+        ids[v] = pts[v];
+        for (int k = 0; k < 3; ++k)
+        {
+          p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k];
+        }
+        sv[v] = (mesh.Scalars[pts[v]] - scalarOrigin) * scalarScale;
+      }
+      accumulator.AddCell(ids, p, sv);
+    }
+    accumulator.Finish(pointGradients);
+  }
+  const std::size_t floatsPerCell = smoothed ? 36 : 24;
   // A chunk at a time, so that the CPU holds one chunk's copy at most.
   for (int k = 0; k < this->NumberOfChunks; ++k)
   {
@@ -551,7 +588,7 @@ bool ExactPass::UploadCells(
   for (vtkIdType chunkStart = 0; chunkStart < numTets; chunkStart += this->CellsPerChunk)
   {
     const vtkIdType chunkEnd = std::min(numTets, chunkStart + this->CellsPerChunk);
-    cellData.assign(24 * static_cast<std::size_t>(chunkEnd - chunkStart), 0.0f);
+    cellData.assign(floatsPerCell * static_cast<std::size_t>(chunkEnd - chunkStart), 0.0f);
     vtkSMPTools::For(chunkStart, chunkEnd, [&](vtkIdType begin, vtkIdType end) {
       double p[4][3], sv[4];
       for (vtkIdType c = begin; c < end; ++c)
@@ -581,17 +618,39 @@ bool ExactPass::UploadCells(
         TetraGeometry g;
         if (ComputeTetraGeometry(p, sv, g))
         {
-          float* out = &cellData[24 * static_cast<std::size_t>(c - chunkStart)];
+          float* out = &cellData[floatsPerCell * static_cast<std::size_t>(c - chunkStart)];
           std::copy(&g.Planes[0][0], &g.Planes[0][0] + 16, out);
           std::copy(g.Gradient, g.Gradient + 4, out + 16);
           std::copy(centroid, centroid + 3, out + 20);
           out[23] = faces ? static_cast<float>(this->InteriorFaces[static_cast<std::size_t>(c)]) : 0.0f;
+          if (smoothed)
+          {
+            // Texels 6 to 8: component i of the barycentric interpolation
+            // of the points' gradients, linear in the position about the
+            // centroid: G_i(x) = a_i . x + b_i (the linear field through
+            // the 4 points' values, as the scalar's).
+            for (int i = 0; i < 3; ++i)
+            {
+              double gi[4], a[3];
+              for (int v = 0; v < 4; ++v)
+              {
+                gi[v] = pointGradients[3 * static_cast<std::size_t>(pts[v]) + i];
+              }
+              TetraScalarGradient(p, gi, a);
+              float* row = out + 24 + 4 * i;
+              for (int k = 0; k < 3; ++k)
+              {
+                row[k] = static_cast<float>(a[k]);
+              }
+              row[3] = static_cast<float>(gi[0] - (a[0] * p[0][0] + a[1] * p[0][1] + a[2] * p[0][2]));
+            }
+          }
         }
         else
         {
           // Flat: a plane no ray is inside (0 x + 1 > 0), or the zero
           // planes would hold every ray from the near plane to the far one.
-          cellData[24 * static_cast<std::size_t>(c - chunkStart) + 3] = 1.0f;
+          cellData[floatsPerCell * static_cast<std::size_t>(c - chunkStart) + 3] = 1.0f;
         }
       }
     });
@@ -603,7 +662,7 @@ bool ExactPass::UploadCells(
     // chunk would read zeros (ptGLError.h).
     if (!uploaded ||
       !this->CellDataTexture[chunk]->CreateTextureBuffer(
-        static_cast<unsigned int>(6 * (chunkEnd - chunkStart)), 4, VTK_FLOAT,
+        static_cast<unsigned int>((floatsPerCell / 4) * (chunkEnd - chunkStart)), 4, VTK_FLOAT,
         this->CellDataBuffer[chunk]) ||
       !CheckGLErrors(owner, "uploading the exact method's cell data",
         cellData.size() * sizeof(float)))
@@ -618,6 +677,7 @@ bool ExactPass::UploadCells(
   }
   this->GeometryBuiltFrom = mesh.WorldBuiltFrom;
   this->Uploaded = true;
+  this->UploadedSmoothed = smoothed;
   return true;
 }
 

@@ -61,8 +61,9 @@ public:
 
 private:
   // False, with an error on owner, when OpenGL could not take the buffers (ptGLError.h).
-  bool UploadCells(
-    vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner, bool interiorFaces);
+  // smoothed: 3 texels more a cell, the smoothed gradient (ptPointGradients.h).
+  bool UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner,
+    bool interiorFaces, bool smoothed);
   bool UploadTransferFunction(
     vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, vtkObject* owner);
   void SetCameraUniforms(vtkShaderProgram* program, const FrameState& frame);
@@ -86,8 +87,10 @@ private:
   double ScalarRange[2] = { 0.0, 0.0 };
   vtkMTimeType GeometryBuiltFrom = 0;      // world points' stamp
   bool Uploaded = false;
+  bool UploadedSmoothed = false; // the cells carry the smoothed gradient's 3 texels
   vtkMTimeType RefusedMesh = 0; // the mesh refused as too large (its error said once)
-  // Every cell's 6 texels (ptTetraGeometry about the centroid, centroid) in
+  // Every cell's 6 texels (ptTetraGeometry about the centroid, centroid;
+  // 9 with the smoothed gradient's affine map about the centroid) in
   // up to MaxCellChunks texture buffers of CellsPerChunk cells each, so that
   // a mesh past one buffer's limit (2^27 texels on llvmpipe: 22.4 million
   // cells) still renders; the shader picks the chunk (CellTexel).

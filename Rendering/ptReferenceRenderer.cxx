@@ -1,5 +1,7 @@
 #include "ptReferenceRenderer.h"
 
+#include "ptPointGradients.h"
+
 #include "vtkMath.h"
 #include "vtkSMPTools.h"
 
@@ -267,12 +269,20 @@ struct PreparedTet
   double SMin;
   double SMax;
   double Gradient[3]; // of the scalar (TetraScalarGradient)
+  // The smoothed gradient (ptPointGradients.h), when Smooth: point k's g_p / V_k,
+  // so that at t the interpolated gradient is sum_k (A_k + B_k t) GW[k].
+  double GW[4][3];
+  bool Smooth;
   int X0, X1, Y0, Y1; // pixel bounding box (inclusive); X0 > X1 when culled
   unsigned char Tie;  // bit k: inside when A_k = B_k = 0 exactly
 };
 
-bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
+// pointGradients: the mesh's smoothed gradients, 3 per point, or nullptr
+// (the cell's constant gradient only).
+bool PrepareTet(
+  const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet, const double* pointGradients)
 {
+  tet.Smooth = pointGradients != nullptr;
   const auto& ids = mesh.Tetrahedra[cell];
   const double* p[4];
   double s[4];
@@ -354,6 +364,13 @@ bool PrepareTet(const ReferenceMesh& mesh, std::int64_t cell, PreparedTet& tet)
       tet.P[k][i] = a[i];
     }
     tet.W[k] = s[k] / std::fabs(g);
+    if (pointGradients)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        tet.GW[k][i] = pointGradients[3 * ids[k] + i] / std::fabs(g);
+      }
+    }
 
     // Symbolic perturbation for a ray lying exactly in the plane: inside
     // for the tetrahedron whose inward normal is lexicographically
@@ -373,6 +390,7 @@ struct Segment
   double T0, T1, S0, S1;
   double Snap; // within it of an isovalue an end is on it (IsosurfaceCrossings)
   const double* Gradient; // the cell's (PreparedTet), for shading
+  double Smooth[3]; // the smoothed gradient at the segment's midpoint (PreparedTet::Smooth)
   bool operator<(const Segment& o) const { return this->T0 < o.T0 || (this->T0 == o.T0 && this->T1 < o.T1); }
 };
 
@@ -412,6 +430,21 @@ inline bool Intersect(const PreparedTet& tet, const double A[4], const double B[
   seg.T0 = enter;
   seg.T1 = exit;
   seg.Gradient = tet.Gradient;
+  if (tet.Smooth)
+  {
+    // The barycentric interpolation of the points' gradients at the
+    // segment's midpoint (ptPointGradients.h).
+    const double t = 0.5 * (enter + exit);
+    seg.Smooth[0] = seg.Smooth[1] = seg.Smooth[2] = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double lambda = A[k] + B[k] * t;
+      for (int i = 0; i < 3; ++i)
+      {
+        seg.Smooth[i] += lambda * tet.GW[k][i];
+      }
+    }
+  }
   seg.S0 = std::min(std::max(s0, tet.SMin), tet.SMax);
   seg.S1 = std::min(std::max(s1, tet.SMin), tet.SMax);
   seg.Snap = 1e-10 * std::max(std::fabs(tet.SMin), std::fabs(tet.SMax));
@@ -500,7 +533,7 @@ inline int Composite(const SegmentIntegrator& integrator, std::vector<Segment>& 
     {
       // The colour's affine map, constant on the segment (ptShading.h).
       double scale[3], offset[3];
-      shading.Factors(seg.Gradient, ray, scale, offset);
+      shading.Factors(shading.SmoothedGradient ? seg.Smooth : seg.Gradient, ray, scale, offset);
       for (int k = 0; k < 3; ++k)
       {
         c[k] = scale[k] * c[k] + offset[k] * (1.0 - t);
@@ -939,10 +972,37 @@ int SegmentIntegrator::Integrate(double length, double s0, double s1, double rgb
 }
 
 //------------------------------------------------------------------------------
+// The mesh's smoothed gradients (ptPointGradients.h) when the composite
+// mode is lit by them, else none.
+static std::vector<double> SmoothedGradients(
+  const ReferenceMesh* mesh, const ShadingModel& shading, BlendMode blend)
+{
+  std::vector<double> gradients;
+  if (!mesh || !shading.Enabled || !shading.SmoothedGradient || blend != BlendMode::Composite)
+  {
+    return gradients;
+  }
+  PointGradientAccumulator accumulator;
+  accumulator.Reset(static_cast<std::int64_t>(mesh->Points.size()));
+  for (const auto& ids : mesh->Tetrahedra)
+  {
+    double p[4][3], s[4];
+    for (int v = 0; v < 4; ++v)
+    {
+      std::copy(mesh->Points[ids[v]].begin(), mesh->Points[ids[v]].end(), p[v]);
+      s[v] = mesh->Scalars[ids[v]];
+    }
+    accumulator.AddCell(ids.data(), p, s);
+  }
+  accumulator.Finish(gradients);
+  return gradients;
+}
+
 void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
 {
   std::vector<Segment> segs;
   std::vector<std::array<double, 3>> gradients;
+  const std::vector<double> pointGradients = SmoothedGradients(this->Mesh, this->Shading, this->Blend);
   if (this->Mesh)
   {
     const std::int64_t n = static_cast<std::int64_t>(this->Mesh->Tetrahedra.size());
@@ -951,7 +1011,7 @@ void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
     for (std::int64_t c = 0; c < n; ++c)
     {
       PreparedTet tet;
-      if (!PrepareTet(*this->Mesh, c, tet))
+      if (!PrepareTet(*this->Mesh, c, tet, pointGradients.empty() ? nullptr : pointGradients.data()))
       {
         continue;
       }
@@ -1125,6 +1185,8 @@ bool ReferenceRenderer::Render(std::string& error)
   const double* eye = view.GetEye();
   const double* dop = view.GetDirectionOfProjection();
 
+  const std::vector<double> pointGradients = SmoothedGradients(this->Mesh, this->Shading, this->Blend);
+  const double* smoothed = pointGradients.empty() ? nullptr : pointGradients.data();
   std::vector<PreparedTet> tets(static_cast<std::size_t>(numTets));
   std::vector<unsigned char> keep(static_cast<std::size_t>(numTets), 0);
   this->Image.assign(static_cast<std::size_t>(W) * H * 4, 0.0);
@@ -1143,7 +1205,7 @@ bool ReferenceRenderer::Render(std::string& error)
       for (std::int64_t c = begin; c < end; ++c)
       {
         PreparedTet& tet = tets[c];
-        if (!PrepareTet(mesh, c, tet) || !PixelBounds(view, mesh, c, tet))
+        if (!PrepareTet(mesh, c, tet, smoothed) || !PixelBounds(view, mesh, c, tet))
         {
           continue;
         }

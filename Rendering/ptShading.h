@@ -99,6 +99,10 @@ struct VTKPTRENDERING_EXPORT ShadingModel
   double SpecularPower = 10.0;
   int NumberOfLights = 0;
   ShadingLight Lights[MaxShadingLights];
+  /// Which gradient lights a cell: false (default) its constant one; true
+  /// the smoothed per-point gradient interpolated at each segment's
+  /// midpoint (ptPointGradients.h). Factors is the same either way.
+  bool SmoothedGradient = false;
 
   /**
    * The lit emission of a cell with scalar gradient `gradient` seen along

@@ -411,6 +411,7 @@ int vtkPTReferenceRenderer::RenderImage()
   pt::ShadingModel shading = pt::MakeShading(this->VolumeProperty, this->Lights, cam,
     this->TwoSidedLighting != 0, shadingWarning);
   shading.Enabled = shading.Enabled && this->BlendMode == COMPOSITE_BLEND;
+  shading.SmoothedGradient = this->ShadeGradient == SMOOTHED_GRADIENT;
   if (shading.Enabled && !shadingWarning.empty())
   {
     vtkWarningMacro("Shading: " << shadingWarning << ".");
@@ -594,6 +595,8 @@ void vtkPTReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << this->BlendMode << "\n";
   os << indent << "Lights: " << this->Lights << " (nullptr: a headlight)\n";
   os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";
+  os << indent << "ShadeGradient: "
+     << (this->ShadeGradient == SMOOTHED_GRADIENT ? "SMOOTHED_GRADIENT" : "CELL_GRADIENT") << "\n";
   os << indent << "EmbeddedIsosurfaces: " << this->EmbeddedIsosurfaces << "\n";
   os << indent << "DefaultIsosurfaceOpacity: " << this->Impl->IsosurfaceStyle.DefaultOpacity
      << " (negative: the scalar opacity at each isovalue), styled isovalues: "

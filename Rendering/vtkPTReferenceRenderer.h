@@ -162,6 +162,27 @@ public:
 
   ///@{
   /**
+   * Which gradient lights a cell when shading is on (ptPointGradients.h,
+   * README "Shading"). CELL_GRADIENT (default): the tetrahedron's constant
+   * scalar gradient. SMOOTHED_GRADIENT: per point, the volume-weighted mean
+   * of the constant gradients of the cells sharing it; inside a cell their
+   * barycentric interpolation, taken at the midpoint of each pixel's
+   * segment through the cell (constant along it, so the integration stays
+   * exact), as vtkPTVolumeMapper's SetShadeGradient.
+   */
+  enum ShadeGradientType
+  {
+    CELL_GRADIENT = 0,
+    SMOOTHED_GRADIENT = 1
+  };
+  vtkSetClampMacro(ShadeGradient, int, CELL_GRADIENT, SMOOTHED_GRADIENT);
+  vtkGetMacro(ShadeGradient, int);
+  void SetShadeGradientToCell() { this->SetShadeGradient(CELL_GRADIENT); }
+  void SetShadeGradientToSmoothed() { this->SetShadeGradient(SMOOTHED_GRADIENT); }
+  ///@}
+
+  ///@{
+  /**
    * Embedded isosurfaces (composite blend only; ptIsosurfaces.h, README
    * "Isosurfaces"), as vtkPTVolumeMapper's, when EmbeddedIsosurfaces is on
    * (default off): the volume property's isovalues
@@ -302,6 +323,7 @@ protected:
   vtkCamera* Camera = nullptr;
   vtkLightCollection* Lights = nullptr;
   vtkTypeBool TwoSidedLighting = 1;
+  int ShadeGradient = CELL_GRADIENT; // SetShadeGradient
   vtkTypeBool EmbeddedIsosurfaces = 0;
   int Size[2] = { 300, 300 };
   double Background[3] = { 0.0, 0.0, 0.0 };

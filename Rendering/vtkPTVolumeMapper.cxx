@@ -446,6 +446,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       frame.Shading.Specular = this->ShadeSpecular;
       frame.Shading.SpecularPower = this->ShadeSpecularPower;
     }
+    frame.Shading.SmoothedGradient = this->ShadeGradient == SMOOTHED_GRADIENT;
     frame.Shading.Enabled = frame.Shading.Enabled && this->BlendMode == COMPOSITE_BLEND;
     if (frame.Shading.Enabled && !warning.empty() && warning != impl.ShadingWarning)
     {
@@ -1509,6 +1510,8 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->ShadeAmbient << ", ShadeDiffuse: " << this->ShadeDiffuse
      << ", ShadeSpecular: " << this->ShadeSpecular
      << ", ShadeSpecularPower: " << this->ShadeSpecularPower << "\n";
+  os << indent << "ShadeGradient: "
+     << (this->ShadeGradient == SMOOTHED_GRADIENT ? "SMOOTHED_GRADIENT" : "CELL_GRADIENT") << "\n";
   os << indent << "Ordering: " << GetOrderingName(this->Ordering) << " (last frame "
      << GetOrderingName(this->LastOrderingUsed) << ", " << this->LastNumberOfCellsInCycles
      << " cells in cycles)\n";

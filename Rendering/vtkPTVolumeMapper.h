@@ -177,6 +177,27 @@ public:
 
   ///@{
   /**
+   * Which gradient lights a cell when shading is on (ptPointGradients.h,
+   * README "Shading"). CELL_GRADIENT (default): the tetrahedron's constant
+   * scalar gradient. SMOOTHED_GRADIENT: per point, the volume-weighted mean
+   * of the constant gradients of the cells sharing it; inside a cell their
+   * barycentric interpolation, taken at the midpoint of each pixel's
+   * segment through the cell (constant along it, so the integration stays
+   * exact); CLASSIC lights each corner vertex with its point's gradient and the thick vertex with the gradient at the midpoint of its front and back points.
+   */
+  enum ShadeGradientType
+  {
+    CELL_GRADIENT = 0,
+    SMOOTHED_GRADIENT = 1
+  };
+  vtkSetClampMacro(ShadeGradient, int, CELL_GRADIENT, SMOOTHED_GRADIENT);
+  vtkGetMacro(ShadeGradient, int);
+  void SetShadeGradientToCell() { this->SetShadeGradient(CELL_GRADIENT); }
+  void SetShadeGradientToSmoothed() { this->SetShadeGradient(SMOOTHED_GRADIENT); }
+  ///@}
+
+  ///@{
+  /**
    * Embedded isosurfaces (composite blend only; the paper's section 4,
    * ptIsosurfaces.h, README "Isosurfaces"), when EmbeddedIsosurfaces is on
    * (default off: a vtkVolumeProperty starts with one isovalue, 0, which
@@ -617,6 +638,7 @@ protected:
   double ShadeDiffuse = 0.7;
   double ShadeSpecular = 0.2;
   double ShadeSpecularPower = 10.0;
+  int ShadeGradient = CELL_GRADIENT; // SetShadeGradient
   int ABufferMemoryBudget = 512;
   vtkIdType LastABufferFragments = 0;
   bool LastFrameFellBack = false;

@@ -10,8 +10,10 @@
 // at the far clipping plane, or at the opaque surface drawn before). The
 // scalar is linear along the segment.
 
-// 6 texels per cell: 4 planes, gradient, centroid; cellsPerChunk cells a
-// buffer (one buffer holds at most the driver's limit of texels).
+// PT_CELL_TEXELS texels per cell: 4 planes, gradient, centroid, and with
+// PT_SMOOTH_GRADIENT (9) the smoothed gradient's affine map about the
+// centroid, one texel per component (ptPointGradients.h); cellsPerChunk
+// cells a buffer (one buffer holds at most the driver's limit of texels).
 uniform samplerBuffer tetData0;
 uniform samplerBuffer tetData1;
 uniform samplerBuffer tetData2;
@@ -29,17 +31,17 @@ uniform int parallelProjection;
 uniform float nearOffset;          // the clipping planes' distances along viewDirection
 uniform float farOffset;           // from the mesh centre's plane (negative: in front)
 
-// Texel k (0 to 5) of a cell. PT_CELL_CHUNKS, the number of buffers in
+// Texel k (0 to PT_CELL_TEXELS - 1) of a cell. PT_CELL_CHUNKS, the number of buffers in
 // use, is defined by ExactPass::Begin: with one (every mesh below the
 // driver's limit) a single fetch, as llvmpipe runs every branch of the
 // chain below for every fragment.
 vec4 CellTexel(int cell, int k)
 {
 #if PT_CELL_CHUNKS == 1
-  return texelFetch(tetData0, 6 * cell + k);
+  return texelFetch(tetData0, PT_CELL_TEXELS * cell + k);
 #else
   int chunk = cell / cellsPerChunk;
-  int texel = 6 * (cell - chunk * cellsPerChunk) + k;
+  int texel = PT_CELL_TEXELS * (cell - chunk * cellsPerChunk) + k;
   if (chunk == 0)
   {
     return texelFetch(tetData0, texel);
@@ -55,6 +57,12 @@ vec4 CellTexel(int cell, int k)
   return texelFetch(tetData3, texel);
 #endif
 }
+
+#ifdef PT_SMOOTH_GRADIENT
+// The midpoint of CellSegment's segment, relative to the cell's centroid:
+// where the smoothed gradient lights the segment (ptPointGradients.h).
+vec3 cellMidpoint = vec3(0.0);
+#endif
 
 #ifdef PT_ISOSURFACES
 // The faces CellSegment's segment enters and leaves by (k: the face
@@ -128,6 +136,9 @@ bool CellSegment(int cell, out float sFront, out float sBack, out float segmentL
     return false;
   }
   vec4 gradient = CellTexel(cell, 4);
+#ifdef PT_SMOOTH_GRADIENT
+  cellMidpoint = o + 0.5 * (tEnter + tExit) * dir;
+#endif
   sFront = dot(gradient.xyz, o + tEnter * dir) + gradient.w;
   sBack = dot(gradient.xyz, o + tExit * dir) + gradient.w;
   segmentLength = tExit - tEnter;

@@ -228,8 +228,20 @@ void main()
 #ifdef PT_SHADING
   // Lit: the colour's affine map, constant on the segment (ptShading.h):
   // C' = scale C + offset (1 - T).
+  // The cell's constant gradient, or (PT_SMOOTH_GRADIENT) the barycentric
+  // interpolation of its points' smoothed gradients at the segment's
+  // midpoint (ptPointGradients.h): texels 6 to 8, affine in the position.
+#ifdef PT_SMOOTH_GRADIENT
+  vec4 gx = CellTexel(vCell, 6);
+  vec4 gy = CellTexel(vCell, 7);
+  vec4 gz = CellTexel(vCell, 8);
+  vec3 shadeGradient = vec3(dot(gx.xyz, cellMidpoint) + gx.w, dot(gy.xyz, cellMidpoint) + gy.w,
+    dot(gz.xyz, cellMidpoint) + gz.w);
+#else
+  vec3 shadeGradient = CellTexel(vCell, 4).xyz;
+#endif
   vec3 shadeScale, shadeOffset;
-  ShadingFactors(CellTexel(vCell, 4).xyz, ShadingRay(), shadeScale, shadeOffset);
+  ShadingFactors(shadeGradient, ShadingRay(), shadeScale, shadeOffset);
   C = shadeScale * C + shadeOffset * (1.0 - T);
 #endif
   // The A-buffer sorts a pixel's segments by where they end: cells do not

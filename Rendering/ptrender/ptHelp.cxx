@@ -11,7 +11,7 @@ const char* const Usage =
   "usage: ptrender [--input FILE] [--scalar NAME] [--component K|magnitude] [--tf tf.json] "
   "[--camera camera.json] [--size W H] [--method NAME] [--sort ORDERING] "
   "[--blend composite|maximum|minimum|average] "
-  "[--shade [--ambient A] [--diffuse D] [--specular S] [--specular-power P] [--light X Y Z]...] "
+  "[--shade [--ambient A] [--diffuse D] [--specular S] [--specular-power P] [--shade-gradient cell|smoothed] [--light X Y Z]...] "
   "[--isosurface V[:A]]... [--integration exponential|linear] "
   "[--opacity-model vtk|linear-tau] [--output out.png] [--raw out.npy] [--frames N] "
   "[--interactive [RATE]] [--background-grid] [--grid-bars N] [--grid-bars-width F] "
@@ -92,6 +92,13 @@ optional. camera.json needs position, focal_point, view_up, and view_angle
   --ambient A, --diffuse D, --specular S, --specular-power P
                       the property's lighting coefficients (defaults VTK's:
                       0, 0.7, 0.2, 10; A, D, S in [0, 1], P in [0, 128]).
+  --shade-gradient cell|smoothed
+                      the gradient that lights a cell (vtkPTVolumeMapper's
+                      SetShadeGradient): cell (default) its constant one;
+                      smoothed, per point the volume-weighted mean of its
+                      cells' gradients, interpolated at each segment's midpoint
+                      (exact for the exact method and the reference; classic
+                      lights its vertices with it).
   --light X Y Z       a directional scene light shining from (X, Y, Z) towards
                       the origin (white, intensity 1); repeat for more. Without
                       it, one headlight (VTK's default lighting).

@@ -199,6 +199,7 @@ std::string MapperMethod::FramesLine(int frames) const
   line["blend"] = vtkPTVolumeMapper::GetBlendModeName(mapper->GetBlendMode());
   line["grid_bars"] = mapper->GetGridBars();
   line["shade"] = this->Options.Shade;
+  line["shade_gradient"] = this->Options.SmoothedGradient ? "smoothed" : "cell";
   line["ordering_used"] = vtkPTVolumeMapper::GetOrderingName(mapper->GetLastOrderingUsed());
   // Cells that could not change the image, from the last frame.
   line["cells_not_drawn"] = { { "transparent", mapper->GetNumberOfTransparentCells() },

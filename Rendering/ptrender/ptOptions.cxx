@@ -232,6 +232,13 @@ Parser::Parser(Options& opt)
   coefficient("--diffuse", 0.0, 1.0, opt.Diffuse);
   coefficient("--specular", 0.0, 1.0, opt.Specular);
   coefficient("--specular-power", 0.0, 128.0, opt.SpecularPower);
+  this->Value("--shade-gradient", "cell or smoothed", [&](const std::string& v) {
+    if (v != "cell" && v != "smoothed")
+    {
+      ValueError("--shade-gradient must be cell or smoothed, got '" + v + "'");
+    }
+    opt.SmoothedGradient = v == "smoothed";
+  });
   auto badLight = [](const Values& got) {
     std::string text;
     for (const std::string& v : got)

@@ -49,6 +49,8 @@ struct Options
   double Diffuse = 0.7;
   double Specular = 0.2;
   double SpecularPower = 10.0;
+  /// --shade-gradient cell|smoothed: vtkPTVolumeMapper::SetShadeGradient (default cell)
+  bool SmoothedGradient = false;
   /// --light X Y Z (repeatable): directional scene lights shining from (X, Y, Z) towards
   /// the origin, 3 numbers each; none: the renderer's headlight
   std::vector<double> Lights;

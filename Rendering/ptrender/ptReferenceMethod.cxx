@@ -122,6 +122,7 @@ bool ReferenceMethod::RenderFirstFrame()
   reference->SetCamera(this->View.Camera);
   reference->SetLights(this->View.Renderer->GetLights());
   reference->SetTwoSidedLighting(this->View.Renderer->GetTwoSidedLighting());
+  reference->SetShadeGradient(this->View.Mapper->GetShadeGradient());
   reference->SetSize(this->Options.Size[0], this->Options.Size[1]);
   const double* background = this->View.TF.Background.data();
   reference->SetBackground(background[0], background[1], background[2]);
@@ -184,6 +185,7 @@ std::string ReferenceMethod::FramesLine(int frames) const
   line["method"] = "reference";
   line["blend"] = vtkPTVolumeMapper::GetBlendModeName(this->View.Mapper->GetBlendMode());
   line["shade"] = this->Options.Shade;
+  line["shade_gradient"] = this->Options.SmoothedGradient ? "smoothed" : "cell";
   line["size"] = { this->Options.Size[0], this->Options.Size[1] };
   return line.dump();
 }

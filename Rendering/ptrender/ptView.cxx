@@ -172,6 +172,8 @@ View::View(const Options& opt, const SceneFiles& files, const Mesh& mesh, Diagno
     this->Property->SetSpecular(opt.Specular);
     this->Property->SetSpecularPower(opt.SpecularPower);
   }
+  mapper->SetShadeGradient(opt.SmoothedGradient ? vtkPTVolumeMapper::SMOOTHED_GRADIENT
+                                                : vtkPTVolumeMapper::CELL_GRADIENT);
   // The lights, in the renderer before any frame so that the reference sees
   // them too: the --light scene lights, or the headlight a vtkRenderer would
   // create for itself.

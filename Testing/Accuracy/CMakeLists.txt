@@ -92,6 +92,27 @@ foreach (case IN ITEMS
     TIMEOUT 600)
 endforeach ()
 
+# The smoothed gradient (SetShadeGradient(SMOOTHED_GRADIENT),
+# ptPointGradients.h) the same way: exact within 1/255 of the reference lit
+# the same way, every pixel finite (also with degenerate cells), the
+# smoothed reference different from the cell-gradient one.
+foreach (case IN ITEMS
+    builtin:one builtin:headlight builtin_degenerate:two fertility:two)
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 scene)
+  list(GET parts 1 lights)
+  add_test(NAME Accuracy_shading_smoothed_${scene}_${lights}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestShading.py"
+      --output-dir "${PT_TEST_OUTPUT_DIR}/Accuracy"
+      --data-dir "${PT_DATA_DIR}"
+      --gradient smoothed ${scene} ${lights})
+  set_tests_properties(Accuracy_shading_smoothed_${scene}_${lights} PROPERTIES
+    ENVIRONMENT "${PT_PYTHON_TEST_ENV}"
+    SKIP_RETURN_CODE 125
+    LABELS "accuracy"
+    TIMEOUT 600)
+endforeach ()
+
 # Embedded isosurfaces (the property's isovalues, an opacity and colour each)
 # against the reference, both methods (TestIsosurfaces.py): exact within 1/255
 # in float everywhere, classic (marching tetrahedra) printed; one surface,

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Shading (the volume property's Shade) against the exact CPU reference, one scene and lights per test.
 
-usage: TestShading.py --output-dir DIR [--data-dir DIR] SCENE LIGHTS
+usage: TestShading.py --output-dir DIR [--data-dir DIR] [--gradient cell|smoothed] SCENE LIGHTS
 
 The emission is lit from each cell's constant scalar gradient with the
 renderer's lights and the property's Ambient, Diffuse, Specular and
@@ -21,6 +21,15 @@ LIGHTS is
     colour (VTK's general path: ambient not times the colour);
   - lightkit: ParaView's default light kit (vtkLightKit: key, fill, back and
     head lights, camera lights of intensities below 1).
+--gradient smoothed lights with the smoothed per-point gradient
+(SetShadeGradient(SMOOTHED_GRADIENT), ptPointGradients.h: per point the
+volume-weighted mean of its cells' gradients, interpolated at each
+segment's midpoint), in both methods and the reference; the exact method is
+then asserted within 1/255 of the reference the same way, and the smoothed
+reference must differ from the cell-gradient one by more than 1/255
+somewhere (the option has an effect); classic (each corner vertex lit with
+its point's gradient, the thick vertex at the midpoint of its ends) is
+printed.
 The property: Shade on, Ambient 0.2, Diffuse 0.7, Specular 0.5,
 SpecularPower 20 (the specular highlights strong, so that an error in them
 shows). Both methods render with CaptureVolumeImage; the float image of the
@@ -151,8 +160,9 @@ def shading_property(scene):
     prop.SetSpecularPower(20.0)
 
 
-def reference(scene, lights, layer, shade=True):
+def reference(scene, lights, layer, shade=True, gradient=0):
     ref = ta.pt.vtkPTReferenceRenderer()
+    ref.SetShadeGradient(gradient)
     ref.SetInputData(scene.mesh)
     ref.SetScalarArrayName(scene.array)
     scene.prop.SetShade(1 if shade else 0)
@@ -172,6 +182,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output-dir", required=True)
     parser.add_argument("--data-dir", default=os.environ.get("PT_DATA_DIR", ""))
+    parser.add_argument("--gradient", choices=("cell", "smoothed"), default="cell")
     parser.add_argument("scene", choices=sorted(SCENES))
     parser.add_argument("lights", choices=LIGHTS)
     args = parser.parse_args()
@@ -180,13 +191,16 @@ def main():
     ta.vtk.vtkLight, ta.vtk.vtkLightCollection, ta.vtk.vtkLightKit = (vtkLight, vtkLightCollection,
                                                                       vtkLightKit)
     pt, M = ta.pt, ta.pt.vtkPTVolumeMapper
+    gradient = M.SMOOTHED_GRADIENT if args.gradient == "smoothed" else M.CELL_GRADIENT
     scene = SCENES[args.scene](args)
     shading_property(scene)
     lights = make_lights(args.lights, scene.camera)
-    out_dir = os.path.join(args.output_dir, "shading", "%s_%s" % (args.scene, args.lights))
+    out_dir = os.path.join(args.output_dir, "shading", "%s_%s%s" % (
+        args.scene, args.lights, "_smoothed" if gradient == M.SMOOTHED_GRADIENT else ""))
     os.makedirs(out_dir, exist_ok=True)
-    print("scene %s, lights %s (%d): %d x %d, %d tetrahedra"
-          % (scene.name, args.lights, lights.GetNumberOfItems(), scene.size[0], scene.size[1],
+    print("scene %s, lights %s (%d), %s gradient: %d x %d, %d tetrahedra"
+          % (scene.name, args.lights, lights.GetNumberOfItems(), args.gradient, scene.size[0],
+             scene.size[1],
              scene.mesh.GetNumberOfCells()))
     for note in scene.notes:
         print("  " + note)
@@ -211,7 +225,7 @@ def main():
         color, depth, color_pixels, _ = ta.opaque_layer(scene)
         layer = (color, depth)
         under = color_pixels / 255.0
-    ref_rgba, ref_seconds = reference(scene, lights, layer)
+    ref_rgba, ref_seconds = reference(scene, lights, layer, gradient=gradient)
     ta.check(np.all(np.isfinite(ref_rgba)), "the reference image has non-finite pixels")
     unlit_rgba, _ = reference(scene, lights, layer, shade=False)
     under = np.broadcast_to(under, ref_rgba[..., :3].shape)
@@ -222,15 +236,27 @@ def main():
     print("  reference: %.3f s; shading changes it by up to %.1f/255"
           % (ref_seconds, 255 * lit_change))
 
-    summary = {"scene": scene.name, "lights": args.lights, "size": list(scene.size),
+    summary = {"scene": scene.name, "lights": args.lights, "gradient": args.gradient,
+               "size": list(scene.size),
                "tetrahedra": scene.mesh.GetNumberOfCells(), "reference_s": ref_seconds,
                "shading_change_255": round(255 * lit_change, 2)}
     failures = []
     if not lit_change > 4.0 / 255.0:
         failures.append("shading changes the reference by %.2f/255 only" % (255 * lit_change))
+    if gradient == M.SMOOTHED_GRADIENT:
+        cell_rgba, _ = reference(scene, lights, layer)
+        smoothing = float(np.abs(ref_rgba[..., :3] - cell_rgba[..., :3]).max())
+        save("reference_cell_gradient", pt.compare.to_8bit(cell_rgba[..., :3]))
+        print("  the smoothed gradient changes the reference by up to %.1f/255"
+              % (255 * smoothing))
+        summary["smoothing_change_255"] = round(255 * smoothing, 2)
+        if not smoothing > 1.0 / 255.0:
+            failures.append("the smoothed gradient changes the reference by %.2f/255 only"
+                            % (255 * smoothing))
     for method in (M.EXACT, M.CLASSIC):
         name = M.GetMethodName(method)
         mapper = ta.pt_mapper(scene, method)
+        mapper.SetShadeGradient(gradient)
         rgb, seconds, volume = ta.render_volume(scene, mapper, name)
         finite = bool(np.all(np.isfinite(volume)))
         composited = pt.compare.composite(np.nan_to_num(volume), under)

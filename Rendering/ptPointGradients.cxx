@@ -1,0 +1,82 @@
+#include "ptPointGradients.h"
+
+#include "ptShading.h"
+
+#include <cmath>
+
+namespace pt
+{
+
+void PointGradientAccumulator::Reset(std::int64_t numberOfPoints)
+{
+  const std::size_t n = numberOfPoints > 0 ? static_cast<std::size_t>(numberOfPoints) : 0;
+  this->Sums.assign(3 * n, 0.0);
+  this->Weights.assign(n, 0.0);
+}
+
+void PointGradientAccumulator::AddCell(
+  const std::int64_t ids[4], const double p[4][3], const double s[4])
+{
+  double g[3];
+  if (!TetraScalarGradient(p, s, g))
+  {
+    return; // flat: no weight
+  }
+  // Six times the volume: |(p1 - p0) . ((p2 - p0) x (p3 - p0))|.
+  double e[3][3];
+  for (int v = 0; v < 3; ++v)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      e[v][k] = p[v + 1][k] - p[0][k];
+    }
+  }
+  const double volume = std::fabs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+    e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+    e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
+  if (!(volume > 0.0) || !std::isfinite(volume))
+  {
+    return;
+  }
+  for (int v = 0; v < 4; ++v)
+  {
+    const std::int64_t id = ids[v];
+    if (id < 0 || static_cast<std::size_t>(id) >= this->Weights.size())
+    {
+      continue;
+    }
+    this->Weights[static_cast<std::size_t>(id)] += volume;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Sums[3 * static_cast<std::size_t>(id) + k] += volume * g[k];
+    }
+  }
+}
+
+void PointGradientAccumulator::Finish(std::vector<double>& gradients) const
+{
+  gradients.assign(this->Sums.size(), 0.0);
+  for (std::size_t i = 0; i < this->Weights.size(); ++i)
+  {
+    const double w = this->Weights[i];
+    if (w > 0.0 && std::isfinite(w))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const double v = this->Sums[3 * i + k] / w;
+        gradients[3 * i + k] = std::isfinite(v) ? v : 0.0;
+      }
+    }
+  }
+}
+
+void InterpolateGradient(const double lambda[4], const double* const g[4], double gradient[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    gradient[k] = lambda[0] * g[0][k] + lambda[1] * g[1][k] + lambda[2] * g[2][k] +
+      lambda[3] * g[3][k];
+  }
+}
+
+} // namespace pt
