@@ -7,6 +7,7 @@
 #include "ptMeshCache.h"
 #include "ptOrderCheck.h"
 #include "ptPixelCentres.h"
+#include "ptPointGradients.h"
 #include "ptShading.h"
 #include "ptTetraClassification.h"
 #include "ptThickPoint.h"
@@ -115,6 +116,14 @@ void ClassicPass::ProjectPoints(const MeshCache& mesh, const FrameState& frame)
   this->PointVertices.resize(shared ? FloatsPerVertex * static_cast<std::size_t>(numPoints) : 0);
   this->PointsUploaded = false;
   this->PointFrontBackUploaded = false;
+  if (frame.Shading.Enabled && frame.Shading.SmoothedGradient &&
+    (this->PointGradientsFor != mesh.WorldBuiltFrom ||
+      this->PointGradients.size() != 3 * static_cast<std::size_t>(numPoints)))
+  {
+    ComputePointGradients(mesh.World.data(), numPoints, mesh.TetPoints.data(),
+      mesh.GetNumberOfCells(), mesh.Scalars.data(), 0.0, 1.0, this->PointGradients);
+    this->PointGradientsFor = mesh.WorldBuiltFrom;
+  }
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
@@ -390,6 +399,8 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
   const TransferFunction& tf = mesh.Transfer;
   const ShadingModel& shading = frame.Shading;
   const bool shaded = shading.Enabled;
+  const bool smoothed = shaded && shading.SmoothedGradient &&
+    this->PointGradients.size() == 3 * static_cast<std::size_t>(mesh.GetNumberOfPoints());
 
   vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType chunkBegin, vtkIdType chunkEnd) {
     vtkIdType localTriangles = 0, localBehind = 0, localDegenerate = 0, localTransparent = 0,
@@ -490,14 +501,49 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
 
         // Shading: one lighting for the whole cell (its constant gradient,
         // the ray from the eye to its centroid), the colour's affine map
-        // applied to every vertex's colour (ptShading.h).
-        double shadeScale[3] = { 1.0, 1.0, 1.0 }, shadeOffset[3] = { 0.0, 0.0, 0.0 };
-        if (shaded && drawn)
+        // applied to every vertex's colour (ptShading.h). With the smoothed
+        // gradient (ptPointGradients.h) each corner is lit with its point's,
+        // the thick vertex with the one at the midpoint of its front and
+        // back points; Gouraud interpolation does the rest. Index 4: the
+        // thick vertex.
+        double shadeScale[5][3], shadeOffset[5][3];
+        for (int v = 0; v < 5; ++v)
         {
-          this->CellLighting(world, scalar, shading, shadeScale, shadeOffset);
+          for (int k = 0; k < 3; ++k)
+          {
+            shadeScale[v][k] = 1.0;
+            shadeOffset[v][k] = 0.0;
+          }
         }
-        auto lit = [&](int k, double c) {
-          return static_cast<float>(shadeScale[k] * c + shadeOffset[k]);
+        if (shaded && drawn && smoothed)
+        {
+          double ray[3], lambda[4], mid[3], g[3];
+          this->CellRay(world, ray);
+          const double* pg[4];
+          for (int v = 0; v < 4; ++v)
+          {
+            pg[v] = &this->PointGradients[3 * static_cast<std::size_t>(pts[v])];
+            shading.Factors(pg[v], ray, shadeScale[v], shadeOffset[v]);
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            mid[k] = 0.5 * (projected.Front[k] + projected.Back[k]);
+          }
+          BarycentricCoordinates(world, mid, lambda);
+          InterpolateGradient(lambda, pg, g);
+          shading.Factors(g, ray, shadeScale[4], shadeOffset[4]);
+        }
+        else if (shaded && drawn)
+        {
+          this->CellLighting(world, scalar, shading, shadeScale[0], shadeOffset[0]);
+          for (int v = 1; v < 5; ++v)
+          {
+            std::copy(shadeScale[0], shadeScale[0] + 3, shadeScale[v]);
+            std::copy(shadeOffset[0], shadeOffset[0] + 3, shadeOffset[v]);
+          }
+        }
+        auto lit = [&](int v, int k, double c) {
+          return static_cast<float>(shadeScale[v][k] * c + shadeOffset[v][k]);
         };
 
         float* depths = checking
@@ -515,9 +561,9 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
             out[0] = static_cast<float>(ndc[v][0]);
             out[1] = static_cast<float>(ndc[v][1]);
             out[2] = static_cast<float>(ndc[v][2]);
-            out[3] = lit(0, mesh.PointColor[3 * p + 0]);
-            out[4] = lit(1, mesh.PointColor[3 * p + 1]);
-            out[5] = lit(2, mesh.PointColor[3 * p + 2]);
+            out[3] = lit(v, 0, mesh.PointColor[3 * p + 0]);
+            out[4] = lit(v, 1, mesh.PointColor[3 * p + 1]);
+            out[5] = lit(v, 2, mesh.PointColor[3 * p + 2]);
             out[6] = 0.0f;
           }
           if (checking)
@@ -545,9 +591,9 @@ bool ClassicPass::MakeBatch(const MeshCache& mesh, FrameState& frame, vtkIdType 
           thick[0] = static_cast<float>(projected.ThickNDC[0]);
           thick[1] = static_cast<float>(projected.ThickNDC[1]);
           thick[2] = static_cast<float>(projected.ThickNDC[2]);
-          thick[3] = lit(0, c[0]);
-          thick[4] = lit(1, c[1]);
-          thick[5] = lit(2, c[2]);
+          thick[3] = lit(4, 0, c[0]);
+          thick[4] = lit(4, 1, c[1]);
+          thick[5] = lit(4, 2, c[2]);
           thick[6] = static_cast<float>(alpha);
           if (checking)
           {

@@ -63,6 +63,10 @@ private:
   void CellRay(const double world[4][3], double ray[3]) const;
   void CellLighting(const double world[4][3], const double scalar[4], const ShadingModel& shading,
     double scale[3], double offset[3]) const;
+  // The smoothed gradient (ShadingModel::SmoothedGradient, ptPointGradients.h):
+  // per point, once per mesh, scalars and model matrix (the world points' stamp).
+  std::vector<double> PointGradients;
+  vtkMTimeType PointGradientsFor = 0;
   /// Section 4: the frame's isosurfaces as marching-tetrahedra polygons in
   /// the cells' slots (ptClassicPass.cxx).
   bool CountIsosurfaces(const MeshCache& mesh, FrameState& frame, vtkIdType first, vtkIdType last);

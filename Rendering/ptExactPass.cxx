@@ -556,25 +556,8 @@ bool ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
   std::vector<double> pointGradients;
   if (smoothed)
   {
-    PointGradientAccumulator accumulator;
-    accumulator.Reset(numPoints);
-    for (vtkIdType c = 0; c < numTets; ++c)
-    {
-      const vtkIdType* pts = &mesh.TetPoints[4 * c];
-      std::int64_t ids[4];
-      double p[4][3], sv[4];
-      for (int v = 0; v < 4; ++v)
-      {
-        ids[v] = pts[v];
-        for (int k = 0; k < 3; ++k)
-        {
-          p[v][k] = mesh.World[3 * pts[v] + k] - this->Center[k];
-        }
-        sv[v] = (mesh.Scalars[pts[v]] - scalarOrigin) * scalarScale;
-      }
-      accumulator.AddCell(ids, p, sv);
-    }
-    accumulator.Finish(pointGradients);
+    ComputePointGradients(mesh.World.data(), numPoints, mesh.TetPoints.data(), numTets,
+      mesh.Scalars.data(), scalarOrigin, scalarScale, pointGradients);
   }
   const std::size_t floatsPerCell = smoothed ? 36 : 24;
   // A chunk at a time, so that the CPU holds one chunk's copy at most.

@@ -52,6 +52,45 @@ private:
 };
 
 /**
+ * Every point's g_p of a mesh of `numberOfCells` tetrahedra (`cells`: 4
+ * point ids each) over `points` (3 coordinates each) with `scalars`, taken
+ * as (s - scalarOrigin) * scalarScale (the exact method's GPU units; the
+ * normals are the same for any positive scale).
+ */
+template <typename Id>
+void ComputePointGradients(const double* points, std::int64_t numberOfPoints, const Id* cells,
+  std::int64_t numberOfCells, const double* scalars, double scalarOrigin, double scalarScale,
+  std::vector<double>& gradients)
+{
+  PointGradientAccumulator accumulator;
+  accumulator.Reset(numberOfPoints);
+  for (std::int64_t c = 0; c < numberOfCells; ++c)
+  {
+    std::int64_t ids[4];
+    double p[4][3], s[4];
+    for (int v = 0; v < 4; ++v)
+    {
+      ids[v] = static_cast<std::int64_t>(cells[4 * c + v]);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[v][k] = points[3 * ids[v] + k];
+      }
+      s[v] = (scalars[ids[v]] - scalarOrigin) * scalarScale;
+    }
+    accumulator.AddCell(ids, p, s);
+  }
+  accumulator.Finish(gradients);
+}
+
+/**
+ * The barycentric coordinates of x in tetrahedron p (x = sum_k lambda_k
+ * p_k, sum_k lambda_k = 1). False, and the centroid's (1/4 each), for a
+ * flat tetrahedron.
+ */
+VTKPTRENDERING_EXPORT bool BarycentricCoordinates(
+  const double p[4][3], const double x[3], double lambda[4]);
+
+/**
  * The gradient at barycentric coordinates `lambda` of a cell whose points'
  * gradients are `g` (3 each): sum_k lambda_k g_k.
  */

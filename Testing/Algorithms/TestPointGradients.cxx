@@ -146,5 +146,38 @@ int main()
     PT_NEAR(out[1], 0.5, 1e-15);
     PT_NEAR(out[2], 0.5, 1e-15);
   }
+  // Barycentric coordinates: a vertex, the centroid, a point outside;
+  // ComputePointGradients on flat arrays is the accumulator's.
+  {
+    const double p[4][3] = { { 1, 0, 0 }, { 3, 0, 0 }, { 1, 2, 0 }, { 1, 0, 4 } };
+    double lambda[4];
+    const double vertex[3] = { 1, 2, 0 };
+    PT_CHECK(pt::BarycentricCoordinates(p, vertex, lambda));
+    PT_NEAR(lambda[2], 1.0, 1e-15);
+    PT_NEAR(lambda[0], 0.0, 1e-15);
+    const double centroid[3] = { 1.5, 0.5, 1.0 };
+    PT_CHECK(pt::BarycentricCoordinates(p, centroid, lambda));
+    for (int k = 0; k < 4; ++k)
+    {
+      PT_NEAR(lambda[k], 0.25, 1e-15);
+    }
+    const double outside[3] = { 5, 0, 0 }; // p1 + (p1 - p0)
+    PT_CHECK(pt::BarycentricCoordinates(p, outside, lambda));
+    PT_NEAR(lambda[0], -1.0, 1e-15);
+    PT_NEAR(lambda[1], 2.0, 1e-15);
+    const double flat[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 } };
+    PT_CHECK(!pt::BarycentricCoordinates(flat, outside, lambda));
+    PT_NEAR(lambda[3], 0.25, 0.0);
+
+    const double points[5][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 2 } };
+    const long long cells[8] = { 0, 1, 2, 3, 1, 2, 3, 4 };
+    const double s[5] = { 0.0, 1.0, 2.0, 3.0, 10.0 };
+    std::vector<double> g;
+    // (s - 1) * 2: every gradient doubled.
+    pt::ComputePointGradients(&points[0][0], 5, cells, 2, s, 1.0, 2.0, g);
+    PT_CHECK(g.size() == 15);
+    PT_NEAR(g[0], 2.0, 1e-14);
+    PT_NEAR(g[14], 20.0 / 3.0, 1e-13);
+  }
   return pttest::Finish("TestPointGradients");
 }
