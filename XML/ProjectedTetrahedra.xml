@@ -522,6 +522,28 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ShadeGradient"
+                         label="Shade Gradient"
+                         command="SetShadeGradient"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Cell" />
+          <Entry value="1" text="Smoothed" />
+        </EnumerationDomain>
+        <Documentation>
+          The gradient that lights a cell with Shade on. Cell: the
+          tetrahedron's constant scalar gradient. Smoothed: per point the
+          volume-weighted mean of the gradients of the cells sharing it,
+          interpolated inside each cell and taken at the midpoint of each
+          pixel's segment through it (still exact with the Exact method;
+          Classic lights its vertices with it). Python:
+          display.ShadeGradient = 'Smoothed'.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Shade" value="1" />
+        </Hints>
+      </IntVectorProperty>
       <!-- Embedded isosurfaces (vtkPTVolumeMapper::SetEmbeddedIsosurfaces):
            ParaView 5.11's unstructured Volume representation has no
            isosurface values (its image one has, IsosurfaceValues, for its
@@ -737,6 +759,7 @@
               <Property name="ShadeDiffuse" />
               <Property name="ShadeSpecular" />
               <Property name="ShadeSpecularPower" />
+              <Property name="ShadeGradient" />
               <Hints>
                 <PropertyWidgetDecorator type="CompositeDecorator">
                   <Expression type="and">
@@ -853,6 +876,7 @@
               <Property name="ShadeDiffuse" />
               <Property name="ShadeSpecular" />
               <Property name="ShadeSpecularPower" />
+              <Property name="ShadeGradient" />
               <Hints>
                 <PropertyWidgetDecorator type="CompositeDecorator">
                   <Expression type="and">

@@ -7,8 +7,9 @@ vtkPTVolumeMapper, light the volume with the view's lights, and give what the Py
 A tetrahedralized Wavelet shown as Volume with "Projected Tetrahedra
 (Shirley-Tuchman)". ParaView 5.11's unstructured Volume representation has
 no Shade of its own (its image one has), so the plugin's "Volume Lighting"
-group adds Shade, Shade Ambient, Shade Diffuse, Shade Specular and Shade
-Specular Power (vtkPTVolumeMapper::SetShade and the coefficients). Checked:
+group adds Shade, Shade Ambient, Shade Diffuse, Shade Specular, Shade
+Specular Power and Shade Gradient (vtkPTVolumeMapper::SetShade, the
+coefficients, SetShadeGradient). Checked:
 Shade defaults to off; on, it changes the image (by more than 0.05
 somewhere); for both methods the mapper's float image of the volume
 (CaptureVolumeImage) equals, within 1/255 everywhere, a plain VTK render
@@ -17,7 +18,9 @@ lights, the camera, and a vtkVolumeProperty with Shade on and the same
 coefficients: the Python API); for Exact it is within 1/255 of
 vtkPTReferenceRenderer's exact image with the same lights (the light kit
 ParaView's view has: camera lights of intensities below 1, VTK's general
-lighting). Shade off again gives the unshaded image. Needs PYTHONPATH with
+lighting). Shade off again gives the unshaded image. Shade Gradient
+defaults to Cell; Smoothed changes the Exact image (by more than 1/255) and
+is within 1/255 of the reference lit by the smoothed gradient. Needs PYTHONPATH with
 the build's site-packages.
 """
 import argparse
@@ -107,9 +110,10 @@ def python_mapper_image(method):
     return image
 
 
-def reference():
+def reference(gradient=0):
     """The exact image with the view's lights (black background: RGB = C), row 0 at the top."""
     ref = projectedtetra.vtkPTReferenceRenderer()
+    ref.SetShadeGradient(gradient)
     ref.SetInputData(mapper.GetInput())
     ref.SetScalarArrayName("RTData")
     ref.SetVolumeProperty(python_property())
@@ -159,4 +163,25 @@ for method, name in ((mapper.EXACT, "Exact"), (mapper.CLASSIC, "Classic (1990)")
     Render(view)
     check(float(np.abs(volume_image(mapper) - plain).max()) < 1e-6,
           "%s: Shade off gives the unshaded image again" % name)
+
+# Shade Gradient 'Smoothed' (SetShadeGradient(SMOOTHED_GRADIENT)): Exact within
+# 1/255 of the reference lit the same way, and different from the cell gradient's.
+check(display.ShadeGradient == "Cell", "Shade Gradient defaults to Cell")
+display.Method = "Exact"
+display.Shade = 1
+Render(view)
+cell_image = volume_image(mapper)
+display.ShadeGradient = "Smoothed"
+Render(view)
+check(mapper.GetShadeGradient() == mapper.SMOOTHED_GRADIENT, "Shade Gradient reaches the mapper")
+smoothed = volume_image(mapper)
+d_ref = float(np.abs(smoothed - reference(mapper.SMOOTHED_GRADIENT)).max())
+change = float(np.abs(smoothed - cell_image).max())
+print("      Exact, Shade Gradient Smoothed: changes the image by up to %.3f; |ParaView - reference| "
+      "%.3e (%.4f/255)" % (change, d_ref, 255 * d_ref))
+check(np.all(np.isfinite(smoothed)), "Smoothed: every pixel finite")
+check(change > MAX_ERROR, "Smoothed: the image differs from the cell gradient's")
+check(d_ref < MAX_ERROR, "Exact, Smoothed: within 1/255 of the reference")
+display.ShadeGradient = "Cell"
+display.Shade = 0
 finish()
