@@ -6,7 +6,9 @@
  * (vtkVolumeShaderComposer.h, ComputeLightingDeclaration), copied term by
  * term. Plain C++, shared by the reference (ptReferenceRenderer) and the
  * classic method (ptClassicPass), and mirrored line by line in
- * glsl/ptShadingFS.glsl for the exact method.
+ * glsl/ptShadingFS.glsl for the exact method. The gradient is the cell's
+ * own, or with SmoothedGradient the interpolated per-point one at each
+ * segment's midpoint (ptPointGradients.h): constant on the segment too.
  *
  * Why it is exact here: a linear tetrahedron's scalar gradient is constant,
  * and for a directional light the light, the view and the normal are

@@ -36,9 +36,10 @@
  *
  * Shading (the volume property's Shade, Ambient, Diffuse, Specular,
  * SpecularPower; composite only): the emission is lit with the renderer's
- * lights from each cell's constant scalar gradient, in the lighting model of
- * VTK's GPU ray cast mapper for images (ptShading.h): exactly with EXACT,
- * once per cell with CLASSIC. See SetShade for ParaView.
+ * lights from each cell's constant scalar gradient (or a smoothed per-point
+ * one, SetShadeGradient), in the lighting model of VTK's GPU ray cast mapper
+ * for images (ptShading.h): exactly with EXACT, at the vertices with
+ * CLASSIC. See SetShade for ParaView.
  *
  * Input: a vtkUnstructuredGrid (or any vtkDataSet) with point scalars.
  * Cells that are not tetrahedra are split by vtkPTTetrahedralize, once per

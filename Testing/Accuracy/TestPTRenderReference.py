@@ -192,8 +192,9 @@ def case_blend(c):
 def case_shade(c):
     """--shade with its coefficients and --light reaches the mapper (both methods) and the
     reference alike: the exact method's --raw within RAW_FLOAT_MAX_ERROR of the reference's,
-    the classic method's printed, each lit image not the unlit one; --frames reports it; bad
-    values are refused."""
+    the classic method's printed, each lit image not the unlit one; --shade-gradient smoothed
+    the same way (exact within RAW_FLOAT_MAX_ERROR, the image not the cell gradient's);
+    --frames reports them; bad values are refused."""
     unlit = c.render("reference")[1].astype(np.float64)
     for lights in ((), ("--light", 1, 1, 1), ("--light", 1, 1, 1, "--light", -1, 0.5, 2)):
         args = ("--shade", "--ambient", 0.2, "--diffuse", 0.6, "--specular", 0.5,
@@ -216,8 +217,28 @@ def case_shade(c):
                  "--output", c.path("shade_frames.png"))
     doc = json.loads(proc.stdout.strip().splitlines()[-1])
     check(doc["shade"] is True, "--shade --frames: %r" % doc)
+    check(doc["shade_gradient"] == "cell", "--shade --frames: shade_gradient %r" % doc)
+    # --shade-gradient smoothed reaches the mapper and the reference alike,
+    # and changes the image.
+    args = ("--shade", "--light", 1, 1, 1, "--shade-gradient")
+    _, cell_raw, _ = c.render("reference", *(args + ("cell",)))
+    _, ref_raw, _ = c.render("reference", *(args + ("smoothed",)))
+    ref_raw = ref_raw.astype(np.float64)
+    _, raw, _ = c.render("exact", *(args + ("smoothed",)))
+    d = np.abs(raw.astype(np.float64) - ref_raw).max()
+    change = np.abs(ref_raw - cell_raw.astype(np.float64)).max()
+    print("--shade-gradient smoothed: largest |exact - reference| %.3e; changes the reference "
+          "by %.3e" % (d, change))
+    check(np.all(np.isfinite(raw)), "--shade-gradient smoothed: non-finite pixels")
+    check(d < RAW_FLOAT_MAX_ERROR, "--shade-gradient smoothed, exact: differs by %.3e >= %.1e"
+          % (d, RAW_FLOAT_MAX_ERROR))
+    check(change > 1.0 / 255.0, "--shade-gradient smoothed: the reference's image is the cell one")
+    proc = c.run("--method", "exact", "--shade", "--shade-gradient", "smoothed", "--frames", 1,
+                 "--size", 64, 48, "--output", c.path("shade_smoothed_frames.png"))
+    doc = json.loads(proc.stdout.strip().splitlines()[-1])
+    check(doc["shade_gradient"] == "smoothed", "--shade-gradient --frames: %r" % doc)
     for bad in (("--ambient", 2), ("--specular-power", -1), ("--light", 0, 0, 0),
-                ("--light", 1, "x", 2)):
+                ("--light", 1, "x", 2), ("--shade-gradient", "central")):
         proc = c.run("--shade", *bad)
         check(proc.returncode == 2 and bad[0] in proc.stderr,
               "%r: status %d, %r" % (bad, proc.returncode, proc.stderr))
