@@ -336,27 +336,29 @@ vtkShaderProgram* ExactPass::Begin(vtkOpenGLRenderWindow* renWin, const MeshCach
   const FrameState& frame, vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner)
 {
   renWin->GetState()->vtkglDisable(GL_DEPTH_TEST);
-  // Every cell's planes, gradient and centroid live in texture buffers of
-  // 6 texels a cell, at most the driver's limit each (2^27 texels on
-  // llvmpipe: 22.4 million cells; creating a larger one crashes it), at
-  // most MaxCellChunks of them: a larger mesh is refused, with one error
-  // per mesh.
   // Shading: the exact method's own shader only (the intensity modes are
   // not lit, as in VTK). The smoothed gradient (ptPointGradients.h) takes
   // 3 texels more a cell: an affine map of the position, as the scalar.
   const bool shaded = !this->FragmentShader && frame.Shading.Enabled;
   const bool smoothed = shaded && frame.Shading.SmoothedGradient;
   const vtkIdType texelsPerCell = smoothed ? 9 : 6;
+  // Every cell's planes, gradient and centroid live in texture buffers of
+  // 6 texels a cell (9 smoothed), at most the driver's limit each (2^27
+  // texels on llvmpipe: 22.4 million cells; creating a larger one crashes
+  // it), at most MaxCellChunks of them: a larger mesh is refused, with one
+  // error per mesh.
   GLint maxTexels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  const vtkIdType cellsPerChunk = maxTexels > 0 ? maxTexels / texelsPerCell : VTK_INT_MAX / texelsPerCell;
+  const vtkIdType cellsPerChunk =
+    maxTexels > 0 ? maxTexels / texelsPerCell : VTK_INT_MAX / texelsPerCell;
   const vtkIdType numCells = mesh.GetNumberOfCells();
   if (numCells > MaxCellChunks * cellsPerChunk)
   {
     if (this->RefusedMesh != mesh.MeshBuiltFrom)
     {
-      vtkErrorWithObjectMacro(owner, "The exact method keeps " << texelsPerCell << " texels a tetrahedron in at most "
-          << MaxCellChunks << " texture buffers of this OpenGL's limit of " << maxTexels
+      vtkErrorWithObjectMacro(owner, "The exact method keeps "
+          << texelsPerCell << " texels a tetrahedron in at most " << MaxCellChunks
+          << " texture buffers of this OpenGL's limit of " << maxTexels
           << " texels (" << MaxCellChunks * cellsPerChunk << " tetrahedra); this mesh has "
           << numCells << ". Render it with the classic method.");
       this->RefusedMesh = mesh.MeshBuiltFrom;
@@ -625,7 +627,8 @@ bool ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
               {
                 row[k] = static_cast<float>(a[k]);
               }
-              row[3] = static_cast<float>(gi[0] - (a[0] * p[0][0] + a[1] * p[0][1] + a[2] * p[0][2]));
+              row[3] =
+                static_cast<float>(gi[0] - (a[0] * p[0][0] + a[1] * p[0][1] + a[2] * p[0][2]));
             }
           }
         }
@@ -645,7 +648,7 @@ bool ExactPass::UploadCells(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh
     // chunk would read zeros (ptGLError.h).
     if (!uploaded ||
       !this->CellDataTexture[chunk]->CreateTextureBuffer(
-        static_cast<unsigned int>((floatsPerCell / 4) * (chunkEnd - chunkStart)), 4, VTK_FLOAT,
+        static_cast<unsigned int>(floatsPerCell / 4 * (chunkEnd - chunkStart)), 4, VTK_FLOAT,
         this->CellDataBuffer[chunk]) ||
       !CheckGLErrors(owner, "uploading the exact method's cell data",
         cellData.size() * sizeof(float)))

@@ -982,19 +982,14 @@ static std::vector<double> SmoothedGradients(
   {
     return gradients;
   }
-  PointGradientAccumulator accumulator;
-  accumulator.Reset(static_cast<std::int64_t>(mesh->Points.size()));
-  for (const auto& ids : mesh->Tetrahedra)
-  {
-    double p[4][3], s[4];
-    for (int v = 0; v < 4; ++v)
-    {
-      std::copy(mesh->Points[ids[v]].begin(), mesh->Points[ids[v]].end(), p[v]);
-      s[v] = mesh->Scalars[ids[v]];
-    }
-    accumulator.AddCell(ids.data(), p, s);
-  }
-  accumulator.Finish(gradients);
+  // The points and the cells as flat arrays (std::array holds its values
+  // contiguously, without padding).
+  static_assert(sizeof(std::array<double, 3>) == 3 * sizeof(double), "points are 3 doubles");
+  static_assert(sizeof(std::array<std::int64_t, 4>) == 4 * sizeof(std::int64_t), "cells are 4 ids");
+  ComputePointGradients(mesh->Points.empty() ? nullptr : mesh->Points.front().data(),
+    static_cast<std::int64_t>(mesh->Points.size()),
+    mesh->Tetrahedra.empty() ? nullptr : mesh->Tetrahedra.front().data(),
+    static_cast<std::int64_t>(mesh->Tetrahedra.size()), mesh->Scalars.data(), 0.0, 1.0, gradients);
   return gradients;
 }
 
@@ -1002,7 +997,8 @@ void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
 {
   std::vector<Segment> segs;
   std::vector<std::array<double, 3>> gradients;
-  const std::vector<double> pointGradients = SmoothedGradients(this->Mesh, this->Shading, this->Blend);
+  const std::vector<double> pointGradients =
+    SmoothedGradients(this->Mesh, this->Shading, this->Blend);
   if (this->Mesh)
   {
     const std::int64_t n = static_cast<std::int64_t>(this->Mesh->Tetrahedra.size());
@@ -1011,7 +1007,8 @@ void ReferenceRenderer::TraceRay(const ReferenceRay& ray, double rgba[4]) const
     for (std::int64_t c = 0; c < n; ++c)
     {
       PreparedTet tet;
-      if (!PrepareTet(*this->Mesh, c, tet, pointGradients.empty() ? nullptr : pointGradients.data()))
+      if (!PrepareTet(
+            *this->Mesh, c, tet, pointGradients.empty() ? nullptr : pointGradients.data()))
       {
         continue;
       }
@@ -1185,7 +1182,8 @@ bool ReferenceRenderer::Render(std::string& error)
   const double* eye = view.GetEye();
   const double* dop = view.GetDirectionOfProjection();
 
-  const std::vector<double> pointGradients = SmoothedGradients(this->Mesh, this->Shading, this->Blend);
+  const std::vector<double> pointGradients =
+    SmoothedGradients(this->Mesh, this->Shading, this->Blend);
   const double* smoothed = pointGradients.empty() ? nullptr : pointGradients.data();
   std::vector<PreparedTet> tets(static_cast<std::size_t>(numTets));
   std::vector<unsigned char> keep(static_cast<std::size_t>(numTets), 0);

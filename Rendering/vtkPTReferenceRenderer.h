@@ -162,13 +162,10 @@ public:
 
   ///@{
   /**
-   * Which gradient lights a cell when shading is on (ptPointGradients.h,
-   * README "Shading"). CELL_GRADIENT (default): the tetrahedron's constant
-   * scalar gradient. SMOOTHED_GRADIENT: per point, the volume-weighted mean
-   * of the constant gradients of the cells sharing it; inside a cell their
-   * barycentric interpolation, taken at the midpoint of each pixel's
-   * segment through the cell (constant along it, so the integration stays
-   * exact), as vtkPTVolumeMapper's SetShadeGradient.
+   * Which gradient lights a cell when shading is on, as
+   * vtkPTVolumeMapper::SetShadeGradient (the same values; ptPointGradients.h):
+   * CELL_GRADIENT (default) the cell's constant one, SMOOTHED_GRADIENT the
+   * per-point one interpolated at each segment's midpoint.
    */
   enum ShadeGradientType
   {
