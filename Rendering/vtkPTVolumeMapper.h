@@ -184,7 +184,9 @@ public:
    * of the constant gradients of the cells sharing it; inside a cell their
    * barycentric interpolation, taken at the midpoint of each pixel's
    * segment through the cell (constant along it, so the integration stays
-   * exact); CLASSIC lights each corner vertex with its point's gradient and the thick vertex with the gradient at the midpoint of its front and back points.
+   * exact); CLASSIC lights each corner vertex with its point's gradient
+   * and the thick vertex with the gradient at the midpoint of its front
+   * and back points.
    */
   enum ShadeGradientType
   {
