@@ -89,6 +89,17 @@ def check(condition, message):
         fail(message)
 
 
+def finish(failures):
+    """The exit code of a script that collects its failures: each printed, 1 if any, else
+    PASS and 0."""
+    for f in failures:
+        print("FAIL: " + f)
+    if failures:
+        return 1
+    print("PASS")
+    return 0
+
+
 # VTK imports after the argument parsing (so that --help needs no VTK).
 pt = None
 vtk = None

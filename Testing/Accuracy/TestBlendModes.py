@@ -188,12 +188,7 @@ def main():
             failures.append("%s: no cell skipped for its NaN" % name)
         ta.check(all(math.isfinite(m[k]) for k in ("rmse", "max")), "%s: metrics" % name)
     print("BLEND " + json.dumps(summary))
-    for f in failures:
-        print("FAIL: " + f)
-    if failures:
-        return 1
-    print("PASS")
-    return 0
+    return ta.finish(failures)
 
 
 if __name__ == "__main__":

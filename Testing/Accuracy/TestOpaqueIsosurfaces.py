@@ -130,12 +130,7 @@ def main():
               % (name, differ, far, seconds))
         if far:
             failures.append("%s: %d pixels more than one pixel from VTK's surfaces" % (name, far))
-    for f in failures:
-        print("FAIL: " + f)
-    if failures:
-        return 1
-    print("PASS")
-    return 0
+    return ta.finish(failures)
 
 
 if __name__ == "__main__":

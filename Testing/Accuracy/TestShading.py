@@ -282,12 +282,7 @@ def main():
                             % (name, 255 * m["max"], 255 * alpha, 255 * MAX_FLOAT_ERROR))
         ta.check(all(math.isfinite(m[k]) for k in ("rmse", "max")), "%s: metrics" % name)
     print("SHADING " + json.dumps(summary))
-    for f in failures:
-        print("FAIL: " + f)
-    if failures:
-        return 1
-    print("PASS")
-    return 0
+    return ta.finish(failures)
 
 
 if __name__ == "__main__":
