@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """What a feature of issue #14 costs a frame against the plain volume, interleaved.
 
-usage: ptfeature_cost.py FEATURE [--input MESH --scalar NAME] [--size W H] [--frames F]
+usage: ptfeature_cost.py FEATURE [--input MESH --scalar NAME] [--planes N] [--size W H]
+                          [--frames F]
 
-FEATURE: isosurfaces1 (one embedded isosurface at the middle of the scalar
+FEATURE: gridbars (SetGridBars(N), default 2), isosurfaces1 (one embedded isosurface at the middle of the scalar
 range, opacity 0.5), isosurfaces3 (three, at 1/4, 1/2, 3/4), smoothed
 (shading on with the smoothed per-point gradient, against shading with the
 cell's gradient), shaded (shading on, cell gradient, against none).
@@ -35,12 +36,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
                                 "Examples", "Python"))
 import grid_bars  # noqa: E402 (the example's transfer function over a range)
 
-FEATURES = ("isosurfaces1", "isosurfaces3", "smoothed", "shaded")
+FEATURES = ("gridbars", "isosurfaces1", "isosurfaces3", "smoothed", "shaded")
 
 
-def configure(mapper, feature, on, lo, hi):
+def configure(mapper, feature, on, lo, hi, planes):
     """The feature on (or the plain volume it is compared with) on mapper."""
-    if feature.startswith("isosurfaces"):
+    if feature == "gridbars":
+        mapper.SetGridBars(planes if on else 0)
+    elif feature.startswith("isosurfaces"):
         count = int(feature[-1])
         if on:
             mapper.EmbeddedIsosurfacesOn()
@@ -60,6 +63,7 @@ def main():
     parser.add_argument("feature", choices=FEATURES)
     parser.add_argument("--input")
     parser.add_argument("--scalar")
+    parser.add_argument("--planes", type=int, default=2)
     parser.add_argument("--size", type=int, nargs=2, default=(512, 512))
     parser.add_argument("--frames", type=int, default=6)
     args = parser.parse_args()
@@ -86,7 +90,7 @@ def main():
             mapper.SetInputData(mesh)
             mapper.SetMethod(method)
             mapper.SynchronizeTimingOn()
-            configure(mapper, args.feature, on, lo, hi)
+            configure(mapper, args.feature, on, lo, hi, args.planes)
             volume = vtkVolume()
             volume.SetMapper(mapper)
             volume.SetProperty(prop)
@@ -98,15 +102,11 @@ def main():
             window.SetSize(*args.size)
             window.AddRenderer(renderer)
             runs.append((window, renderer, mapper, [], []))
-        if args.input:
-            runs[0][1].ResetCamera()
-        else:
-            pt.vtkPTBuiltInScene.ConfigureCamera(camera, mesh.GetBounds())
+        runs[0][1].ResetCamera()
         for step in range(args.frames + 1):
             camera.Azimuth(360.0 / (args.frames + 1))
             for window, renderer, mapper, wall, own in runs:
-                if args.input:
-                    renderer.ResetCameraClippingRange()
+                renderer.ResetCameraClippingRange()
                 start = time.perf_counter()
                 window.Render()
                 window.WaitForCompletion()
