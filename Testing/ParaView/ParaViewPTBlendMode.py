@@ -22,7 +22,7 @@ import os
 import numpy as np
 from paraview.simple import (GetColorTransferFunction, GetOpacityTransferFunction, LoadPlugin,
                              Render, SaveScreenshot, Wavelet)
-from ptparaviewtest import check, finish, volume_view
+from ptparaviewtest import check, finish, volume_image, volume_view
 
 PT_MODE = "Projected Tetrahedra (Shirley-Tuchman)"
 SIZE = (300, 300)
@@ -51,13 +51,6 @@ check(display.BlendMode == "Composite", "Blend Mode defaults to Composite")
 mapper = display.SMProxy.GetProperty("BlendMode").GetParent().GetClientSideObject()
 check(mapper.GetClassName() == "vtkPTVolumeMapper", "Blend Mode is the mapper's")
 mapper.CaptureVolumeImageOn()
-
-
-def volume_image():
-    """The mapper's premultiplied float RGBA of the last frame, row 0 at the top."""
-    image = mapper.GetLastVolumeImage()
-    w, h = image.GetDimensions()[:2]
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[::-1].astype(float)
 
 
 def screenshot(name):
@@ -89,14 +82,14 @@ def reference(blend):
 
 
 Render(view)
-composite = volume_image()
+composite = volume_image(mapper)
 for blend, name in ((1, "Maximum Intensity"), (2, "Minimum Intensity"), (3, "Average Intensity")):
     display.BlendMode = name
     check(mapper.GetBlendMode() == blend, "Blend Mode '%s' sets the mapper's %d" % (name, blend))
     for method in ("Exact", "Classic (1990)"):
         display.Method = method
         Render(view)
-        ours = volume_image()
+        ours = volume_image(mapper)
         exact = reference(blend)
         d = np.abs(ours - exact)
         window = np.abs(screenshot("%d_%s" % (blend, method[:5])) - np.round(255 * exact[..., :3])

@@ -22,7 +22,7 @@ import argparse
 import numpy as np
 from paraview.simple import (GetColorTransferFunction, GetOpacityTransferFunction, LoadPlugin,
                              Render, Wavelet)
-from ptparaviewtest import check, finish, volume_view
+from ptparaviewtest import check, finish, python_api_image, volume_image, volume_view
 
 PT_MODE = "Projected Tetrahedra (Shirley-Tuchman)"
 SIZE = (300, 300)
@@ -38,8 +38,7 @@ LoadPlugin(args.plugin, ns=globals())
 
 import projectedtetra  # noqa: E402 (after the plugin: the same libraries)
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,  # noqa: E402
-                                         vtkVolumeProperty)
+from vtkmodules.vtkRenderingCore import vtkVolumeProperty  # noqa: E402
 
 source = Wavelet(WholeExtent=[-8, 7, -8, 7, -8, 7])
 tets = TetrahedralizeShirleyTuchman(Input=source)  # noqa: F821 (the plugin's filter)
@@ -51,13 +50,6 @@ mapper = display.SMProxy.GetProperty("EmbeddedIsosurfaces").GetParent().GetClien
 check(mapper.GetClassName() == "vtkPTVolumeMapper", "Isosurfaces are the mapper's")
 mapper.CaptureVolumeImageOn()
 renderer = view.GetRenderer()
-
-
-def volume_image(m):
-    """The mapper's premultiplied float RGBA of the last frame, row 0 at the top."""
-    image = m.GetLastVolumeImage()
-    w, h = image.GetDimensions()[:2]
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[::-1].astype(float)
 
 
 def python_property():
@@ -74,30 +66,11 @@ def python_property():
 
 def python_mapper_image(method):
     """vtkPTVolumeMapper outside ParaView, with the view's camera."""
-    ours = projectedtetra.vtkPTVolumeMapper()
-    ours.SetInputData(mapper.GetInput())
-    ours.SetScalarModeToUsePointFieldData()
-    ours.SelectScalarArray("RTData")
-    ours.SetMethod(method)
-    ours.SetEmbeddedIsosurfaces(1)
-    ours.SetDefaultIsosurfaceOpacity(OPACITY)
-    ours.CaptureVolumeImageOn()
-    volume = vtkVolume()
-    volume.SetMapper(ours)
-    volume.SetProperty(python_property())
-    ren = vtkRenderer()
-    ren.SetBackground(0, 0, 0)
-    ren.AddVolume(volume)
-    ren.SetActiveCamera(renderer.GetActiveCamera())
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.SetSize(*SIZE)
-    window.AddRenderer(ren)
-    window.Render()
-    image = volume_image(ours)
-    window.Finalize()
-    return image
+    def isosurfaces(ours):
+        ours.SetEmbeddedIsosurfaces(1)
+        ours.SetDefaultIsosurfaceOpacity(OPACITY)
+
+    return python_api_image(mapper, renderer, python_property(), method, SIZE, isosurfaces)
 
 
 def reference():

@@ -28,7 +28,7 @@ import argparse
 import numpy as np
 from paraview.simple import (GetColorTransferFunction, GetOpacityTransferFunction, LoadPlugin,
                              Render, Wavelet)
-from ptparaviewtest import check, finish, volume_view
+from ptparaviewtest import check, finish, python_api_image, volume_image, volume_view
 
 PT_MODE = "Projected Tetrahedra (Shirley-Tuchman)"
 SIZE = (300, 300)
@@ -43,8 +43,7 @@ LoadPlugin(args.plugin, ns=globals())
 
 import projectedtetra  # noqa: E402 (after the plugin: the same libraries)
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,  # noqa: E402
-                                         vtkVolumeProperty)
+from vtkmodules.vtkRenderingCore import vtkVolumeProperty  # noqa: E402
 
 source = Wavelet(WholeExtent=[-8, 7, -8, 7, -8, 7])
 tets = TetrahedralizeShirleyTuchman(Input=source)  # noqa: F821 (the plugin's filter)
@@ -56,13 +55,6 @@ mapper = display.SMProxy.GetProperty("Shade").GetParent().GetClientSideObject()
 check(mapper.GetClassName() == "vtkPTVolumeMapper", "Shade is the mapper's")
 mapper.CaptureVolumeImageOn()
 renderer = view.GetRenderer()
-
-
-def volume_image(m):
-    """The mapper's premultiplied float RGBA of the last frame, row 0 at the top."""
-    image = m.GetLastVolumeImage()
-    w, h = image.GetDimensions()[:2]
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[::-1].astype(float)
 
 
 def python_property():
@@ -81,33 +73,7 @@ def python_property():
 
 def python_mapper_image(method):
     """vtkPTVolumeMapper outside ParaView, with the view's lights and camera."""
-    ours = projectedtetra.vtkPTVolumeMapper()
-    ours.SetInputData(mapper.GetInput())
-    ours.SetScalarModeToUsePointFieldData()
-    ours.SelectScalarArray("RTData")
-    ours.SetMethod(method)
-    ours.CaptureVolumeImageOn()
-    volume = vtkVolume()
-    volume.SetMapper(ours)
-    volume.SetProperty(python_property())
-    ren = vtkRenderer()
-    ren.SetBackground(0, 0, 0)
-    ren.AddVolume(volume)
-    ren.SetActiveCamera(renderer.GetActiveCamera())
-    ren.SetTwoSidedLighting(renderer.GetTwoSidedLighting())
-    lights = renderer.GetLights()
-    lights.InitTraversal()
-    for _ in range(lights.GetNumberOfItems()):
-        ren.AddLight(lights.GetNextItem())
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.SetSize(*SIZE)
-    window.AddRenderer(ren)
-    window.Render()
-    image = volume_image(ours)
-    window.Finalize()
-    return image
+    return python_api_image(mapper, renderer, python_property(), method, SIZE, lights=True)
 
 
 def reference(gradient=0):

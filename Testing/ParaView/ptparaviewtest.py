@@ -1,6 +1,8 @@
 """What the ParaView test scripts (ParaViewPTVolume, ParaViewPTPanel,
-ParaViewPTClientServer) share: checks, the final report, a black-background
-view, and how much of an image is not background."""
+ParaViewPTClientServer, ParaViewPTBlendMode, ParaViewPTShade,
+ParaViewPTIsosurfaces) share: checks, the final report, a black-background
+view, how much of an image is not background, the mapper's float image, and
+the same scene drawn by vtkPTVolumeMapper outside ParaView."""
 import os
 
 failures = []
@@ -58,3 +60,53 @@ def screenshot_foreground(view, path, size=(300, 300)):
     reader.Update()
     rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3]
     return float((rgb > 3).any(axis=1).mean())
+
+
+def volume_image(mapper):
+    """A vtkPTVolumeMapper's premultiplied float RGBA of its last frame
+    (CaptureVolumeImage on), row 0 at the top."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    image = mapper.GetLastVolumeImage()
+    w, h = image.GetDimensions()[:2]
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 4)[::-1].astype(float)
+
+
+def python_api_image(view_mapper, renderer, prop, method, size, configure=None, lights=False):
+    """What vtkPTVolumeMapper draws outside ParaView (the Python API) for the view's input
+    (RTData point scalars), with prop, method and the view renderer's camera (and its lights
+    and two-sided lighting when lights is true); configure(mapper) sets anything else. Its
+    float image, row 0 at the top. Import after LoadPlugin (the plugin's libraries)."""
+    import projectedtetra
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer, vtkVolume
+
+    ours = projectedtetra.vtkPTVolumeMapper()
+    ours.SetInputData(view_mapper.GetInput())
+    ours.SetScalarModeToUsePointFieldData()
+    ours.SelectScalarArray("RTData")
+    ours.SetMethod(method)
+    if configure:
+        configure(ours)
+    ours.CaptureVolumeImageOn()
+    volume = vtkVolume()
+    volume.SetMapper(ours)
+    volume.SetProperty(prop)
+    ren = vtkRenderer()
+    ren.SetBackground(0, 0, 0)
+    ren.AddVolume(volume)
+    ren.SetActiveCamera(renderer.GetActiveCamera())
+    if lights:
+        ren.SetTwoSidedLighting(renderer.GetTwoSidedLighting())
+        view_lights = renderer.GetLights()
+        view_lights.InitTraversal()
+        for _ in range(view_lights.GetNumberOfItems()):
+            ren.AddLight(view_lights.GetNextItem())
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.SetSize(*size)
+    window.AddRenderer(ren)
+    window.Render()
+    image = volume_image(ours)
+    window.Finalize()
+    return image
