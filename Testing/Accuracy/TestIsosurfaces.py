@@ -147,10 +147,7 @@ def main():
     parser.add_argument("scene", choices=sorted(SCENES))
     parser.add_argument("case", choices=CASES)
     args = parser.parse_args()
-    ta.import_vtk()
-    from vtkmodules.vtkRenderingCore import vtkLight, vtkLightCollection, vtkLightKit
-    ta.vtk.vtkLight, ta.vtk.vtkLightCollection, ta.vtk.vtkLightKit = (vtkLight, vtkLightCollection,
-                                                                      vtkLightKit)
+    ts.import_vtk()
     pt, M = ta.pt, ta.pt.vtkPTVolumeMapper
     scene = SCENES[args.scene](args)
     lo, hi = scene.mesh.GetPointData().GetArray(scene.array).GetRange()
@@ -166,15 +163,7 @@ def main():
     if args.case == "shaded":
         ts.shading_property(scene)
         lights = ts.make_lights("headlight", scene.camera)
-
-        def lit_window(s, plain=ta.make_window):
-            renderer, window = plain(s)
-            lights.InitTraversal()
-            for _ in range(lights.GetNumberOfItems()):
-                renderer.AddLight(lights.GetNextItem())
-            return renderer, window
-
-        ta.make_window = lit_window
+        ts.use_lights(lights)
 
     def save(tag, rgb):
         pt.images.write_png(os.path.join(out_dir, "%s.png" % tag), rgb)

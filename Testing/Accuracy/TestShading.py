@@ -114,6 +114,28 @@ SCENES["builtin_parallel"] = scene_builtin_parallel
 SCENES["builtin_degenerate"] = scene_builtin_degenerate
 
 
+def import_vtk():
+    """TestAccuracy's VTK, and the light classes make_lights needs."""
+    ta.import_vtk()
+    from vtkmodules.vtkRenderingCore import vtkLight, vtkLightCollection, vtkLightKit
+    ta.vtk.vtkLight, ta.vtk.vtkLightCollection, ta.vtk.vtkLightKit = (vtkLight, vtkLightCollection,
+                                                                      vtkLightKit)
+
+
+def use_lights(lights):
+    """From now on every window TestAccuracy makes (make_window) has `lights` in its renderer."""
+    plain_window = ta.make_window
+
+    def lit_window(s):
+        renderer, window = plain_window(s)
+        lights.InitTraversal()
+        for _ in range(lights.GetNumberOfItems()):
+            renderer.AddLight(lights.GetNextItem())
+        return renderer, window
+
+    ta.make_window = lit_window
+
+
 def make_lights(kind, camera):
     """A vtkLightCollection for `kind` (see the module's text); the renderer takes the same lights."""
     lights = ta.vtk.vtkLightCollection()
@@ -186,10 +208,7 @@ def main():
     parser.add_argument("scene", choices=sorted(SCENES))
     parser.add_argument("lights", choices=LIGHTS)
     args = parser.parse_args()
-    ta.import_vtk()
-    from vtkmodules.vtkRenderingCore import vtkLight, vtkLightCollection, vtkLightKit
-    ta.vtk.vtkLight, ta.vtk.vtkLightCollection, ta.vtk.vtkLightKit = (vtkLight, vtkLightCollection,
-                                                                      vtkLightKit)
+    import_vtk()
     pt, M = ta.pt, ta.pt.vtkPTVolumeMapper
     gradient = M.SMOOTHED_GRADIENT if args.gradient == "smoothed" else M.CELL_GRADIENT
     scene = SCENES[args.scene](args)
@@ -206,16 +225,7 @@ def main():
         print("  " + note)
 
     # The windows' renderers get the same lights (TestAccuracy's make_window makes them).
-    plain_window = ta.make_window
-
-    def lit_window(s):
-        renderer, window = plain_window(s)
-        lights.InitTraversal()
-        for _ in range(lights.GetNumberOfItems()):
-            renderer.AddLight(lights.GetNextItem())
-        return renderer, window
-
-    ta.make_window = lit_window
+    use_lights(lights)
 
     def save(tag, rgb):
         pt.images.write_png(os.path.join(out_dir, "%s.png" % tag), rgb)
