@@ -233,33 +233,11 @@ def main():
         if args.case == "nan":
             # Said once: a second frame of the same state says nothing more.
             ta.render_volume(scene, mapper, name)
-        finite = bool(np.all(np.isfinite(volume)))
-        composited = pt.compare.composite(np.nan_to_num(volume), under)
-        m = ta.metrics(composited, ref_rgba[..., :3])
-        alpha = float(np.abs(np.nan_to_num(volume[..., 3]) - ref_rgba[..., 3]).max())
-        m8 = ta.metrics(rgb, ref8)
-        print("  %-8s float: max %.3e (%.4f/255) at row %d col %d, RMSE %.3e, PSNR %.1f dB; "
-              "alpha max %.3e; 8-bit window PSNR %.1f dB, max %.0f/255; render %.3f s; %s; "
-              "%d error(s)"
-              % (name, m["max"], 255 * m["max"], m["worst"][0], m["worst"][1], m["rmse"],
-                 m["psnr"], alpha, m8["psnr"], 255 * m8["max"], seconds,
-                 "every pixel finite" if finite else "NON-FINITE PIXELS", len(errors.texts)))
-        save(name, pt.compare.to_8bit(composited))
-        save(name + "_error_x10", pt.compare.error_image(pt.compare.to_8bit(composited), ref8))
-        summary[name] = {"max_255": round(255 * m["max"], 4), "rmse": m["rmse"],
-                         "psnr": round(m["psnr"], 2), "psnr_8bit": round(m8["psnr"], 2),
-                         "max_8bit_255": round(255 * m8["max"]),
-                         "alpha_max_255": round(255 * alpha, 4), "finite": finite,
-                         "render_s": round(mapper.GetLastRenderTime(), 4)}
-        if not finite:
-            failures.append("%s: the float image has non-finite pixels" % name)
+        ts.judge(name, method == M.EXACT, mapper, rgb, seconds, volume, under, ref_rgba, ref8,
+                 save, summary, failures, MAX_FLOAT_ERROR, note="; %d error(s)" % len(errors.texts))
         if len(errors.texts) != want_errors:
             failures.append("%s: %d errors, expected %d: %s"
                             % (name, len(errors.texts), want_errors, errors.texts))
-        if method == M.EXACT and not (m["max"] < MAX_FLOAT_ERROR and alpha < MAX_FLOAT_ERROR):
-            failures.append("%s: largest float error %.4f/255, alpha %.4f/255 (limit %g/255)"
-                            % (name, 255 * m["max"], 255 * alpha, 255 * MAX_FLOAT_ERROR))
-        ta.check(all(math.isfinite(m[k]) for k in ("rmse", "max")), "%s: metrics" % name)
     print("ISOSURFACES " + json.dumps(summary))
     return ta.finish(failures)
 

@@ -200,6 +200,37 @@ def reference(scene, lights, layer, shade=True, gradient=0):
     return ta.pt.images.reference_rgba(ref).astype(np.float64), ref.GetLastRenderTime()
 
 
+def judge(name, exact, mapper, rgb, seconds, volume, under, ref_rgba, ref8, save, summary,
+          failures, limit, note=""):
+    """One method's frame against the reference image: printed (with note), saved with its
+    error image, into summary; into failures when a float pixel is not finite or, for the
+    exact method, the colour or alpha is `limit` or more off."""
+    pt = ta.pt
+    finite = bool(np.all(np.isfinite(volume)))
+    composited = pt.compare.composite(np.nan_to_num(volume), under)
+    m = ta.metrics(composited, ref_rgba[..., :3])
+    alpha = float(np.abs(np.nan_to_num(volume[..., 3]) - ref_rgba[..., 3]).max())
+    m8 = ta.metrics(rgb, ref8)
+    print("  %-8s float: max %.3e (%.4f/255) at row %d col %d, RMSE %.3e, PSNR %.1f dB; "
+          "alpha max %.3e; 8-bit window PSNR %.1f dB, max %.0f/255; render %.3f s; %s%s"
+          % (name, m["max"], 255 * m["max"], m["worst"][0], m["worst"][1], m["rmse"],
+             m["psnr"], alpha, m8["psnr"], 255 * m8["max"], seconds,
+             "every pixel finite" if finite else "NON-FINITE PIXELS", note))
+    save(name, pt.compare.to_8bit(composited))
+    save(name + "_error_x10", pt.compare.error_image(pt.compare.to_8bit(composited), ref8))
+    summary[name] = {"max_255": round(255 * m["max"], 4), "rmse": m["rmse"],
+                     "psnr": round(m["psnr"], 2), "psnr_8bit": round(m8["psnr"], 2),
+                     "max_8bit_255": round(255 * m8["max"]),
+                     "alpha_max_255": round(255 * alpha, 4), "finite": finite,
+                     "render_s": round(mapper.GetLastRenderTime(), 4)}
+    if not finite:
+        failures.append("%s: the float image has non-finite pixels" % name)
+    if exact and not (m["max"] < limit and alpha < limit):
+        failures.append("%s: largest float error %.4f/255, alpha %.4f/255 (limit %g/255)"
+                        % (name, 255 * m["max"], 255 * alpha, 255 * limit))
+    ta.check(all(math.isfinite(m[k]) for k in ("rmse", "max")), "%s: metrics" % name)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output-dir", required=True)
@@ -268,29 +299,8 @@ def main():
         mapper = ta.pt_mapper(scene, method)
         mapper.SetShadeGradient(gradient)
         rgb, seconds, volume = ta.render_volume(scene, mapper, name)
-        finite = bool(np.all(np.isfinite(volume)))
-        composited = pt.compare.composite(np.nan_to_num(volume), under)
-        m = ta.metrics(composited, ref_rgba[..., :3])
-        alpha = float(np.abs(np.nan_to_num(volume[..., 3]) - ref_rgba[..., 3]).max())
-        m8 = ta.metrics(rgb, ref8)
-        print("  %-8s float: max %.3e (%.4f/255) at row %d col %d, RMSE %.3e, PSNR %.1f dB; "
-              "alpha max %.3e; 8-bit window PSNR %.1f dB, max %.0f/255; render %.3f s; %s"
-              % (name, m["max"], 255 * m["max"], m["worst"][0], m["worst"][1], m["rmse"],
-                 m["psnr"], alpha, m8["psnr"], 255 * m8["max"], seconds,
-                 "every pixel finite" if finite else "NON-FINITE PIXELS"))
-        save(name, pt.compare.to_8bit(composited))
-        save(name + "_error_x10", pt.compare.error_image(pt.compare.to_8bit(composited), ref8))
-        summary[name] = {"max_255": round(255 * m["max"], 4), "rmse": m["rmse"],
-                         "psnr": round(m["psnr"], 2), "psnr_8bit": round(m8["psnr"], 2),
-                         "max_8bit_255": round(255 * m8["max"]),
-                         "alpha_max_255": round(255 * alpha, 4), "finite": finite,
-                         "render_s": round(mapper.GetLastRenderTime(), 4)}
-        if not finite:
-            failures.append("%s: the float image has non-finite pixels" % name)
-        if method == M.EXACT and not (m["max"] < MAX_FLOAT_ERROR and alpha < MAX_FLOAT_ERROR):
-            failures.append("%s: largest float error %.4f/255, alpha %.4f/255 (limit %g/255)"
-                            % (name, 255 * m["max"], 255 * alpha, 255 * MAX_FLOAT_ERROR))
-        ta.check(all(math.isfinite(m[k]) for k in ("rmse", "max")), "%s: metrics" % name)
+        judge(name, method == M.EXACT, mapper, rgb, seconds, volume, under, ref_rgba, ref8, save,
+              summary, failures, MAX_FLOAT_ERROR)
     print("SHADING " + json.dumps(summary))
     return ta.finish(failures)
 
