@@ -4,8 +4,9 @@
 usage: ptfeature_cost.py FEATURE [--input MESH --scalar NAME] [--planes N] [--size W H]
                           [--frames F]
 
-FEATURE: gridbars (SetGridBars(N), default 2), isosurfaces1 (one embedded isosurface at the middle of the scalar
-range, opacity 0.5), isosurfaces3 (three, at 1/4, 1/2, 3/4), smoothed
+FEATURE: gridbars (SetGridBars(N), default 2), isosurfaces1 (one embedded
+isosurface at the middle of the scalar range, opacity 0.5), isosurfaces3
+(three, at 1/4, 1/2, 3/4), smoothed
 (shading on with the smoothed per-point gradient, against shading with the
 cell's gradient), shaded (shading on, cell gradient, against none).
 Two offscreen windows of the same size share one camera: one mapper plain,
