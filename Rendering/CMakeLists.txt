@@ -44,6 +44,7 @@ set(private_sources
   ptABuffer.cxx
   ptCellPass.cxx
   ptClassicPass.cxx
+  ptEarlyRayTermination.cxx
   ptExactPass.cxx
   ptFrameState.cxx
   ptGLError.cxx
@@ -56,6 +57,7 @@ set(private_headers
   ptABuffer.h
   ptCellPass.h
   ptClassicPass.h
+  ptEarlyRayTermination.h
   ptExactPass.h
   ptFrameState.h
   ptGLError.h
@@ -77,6 +79,7 @@ set(shader_files
   glsl/ptABufferFS.glsl
   glsl/ptABufferResolveCS.glsl
   glsl/ptOrderCheckFS.glsl
+  glsl/ptEarlyRayTerminationFS.glsl
   glsl/ptFullScreenVS.glsl
   glsl/ptCellRayFS.glsl
   glsl/ptIntensityFS.glsl

@@ -1,5 +1,6 @@
 #include "ptABuffer.h"
 
+#include "ptEarlyRayTermination.h"
 #include "ptGLError.h"
 #include "ptOrderCheck.h"
 
@@ -35,7 +36,13 @@ vtkShaderProgram* ABuffer::ReadyProgram(
   }
   else if (const OrderCheck* check = OrderCheck::GetActive())
   {
-    check->BindOutput(vs, fs); // blend, and check the order (ptOrderCheck.h)
+    // Blend, and check the order (ptOrderCheck.h); front to back where
+    // early ray termination is on (ptEarlyRayTermination.h).
+    check->BindOutput(vs, fs, EarlyRayTermination::GetActive() != nullptr);
+  }
+  else if (const EarlyRayTermination* termination = EarlyRayTermination::GetActive())
+  {
+    termination->BindOutput(vs, fs);
   }
   else
   {

@@ -39,7 +39,8 @@ public:
    * PT_OUTPUT(colour, key, entry, exit, depthError) bound to appending to the A-buffer
    * (abuffer; needs GLSL 4.30), else to blending into the colour buffer,
    * and checking the order too while an OrderCheck is begun
-   * (ptOrderCheck.h); nullptr when it does not build.
+   * (ptOrderCheck.h), front to back while an EarlyRayTermination is
+   * (ptEarlyRayTermination.h); nullptr when it does not build.
    */
   static vtkShaderProgram* ReadyProgram(
     vtkOpenGLRenderWindow* renWin, const char* vertex, const char* fragment, bool abuffer);

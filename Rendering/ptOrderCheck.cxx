@@ -1,5 +1,6 @@
 #include "ptOrderCheck.h"
 
+#include "ptEarlyRayTermination.h"
 #include "ptGLError.h"
 
 #include "vtkShaderProgram.h"
@@ -247,10 +248,11 @@ void OrderCheck::GetViolationRegion(int region[4]) const
 //------------------------------------------------------------------------------
 // GLSL 4.30 for image atomics and binding qualifiers; the interlock
 // extension where it gives the order.
-void OrderCheck::BindOutput(std::string& vertex, std::string& fragment) const
+void OrderCheck::BindOutput(std::string& vertex, std::string& fragment, bool frontToBack) const
 {
   vtkShaderProgram::Substitute(vertex, "//VTK::System::Dec", "#version 430 core");
-  const char* header = "#version 430 core";
+  std::string header = "#version 430 core";
+  std::string output = ptOrderCheckFS;
   if (this->Kind == Guarantee::FramebufferFetch)
   {
     header = "#version 430 core\n#extension GL_EXT_shader_framebuffer_fetch : require\n"
@@ -261,11 +263,16 @@ void OrderCheck::BindOutput(std::string& vertex, std::string& fragment) const
     header = "#version 430 core\n#extension GL_ARB_fragment_shader_interlock : require\n"
              "#define PT_INTERLOCK 1";
   }
+  if (frontToBack)
+  {
+    header += EarlyRayTermination::GetDefines() + "\n#define PT_ORDER_CHECK 1";
+    output = EarlyRayTermination::GetDeclarations() + ("\n" + output);
+  }
   std::ostringstream threshold;
   threshold.precision(9);
   threshold << "\n#define PT_VIOLATION_OPACITY " << std::fixed << ViolationOpacity;
   vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec", header + threshold.str());
-  vtkShaderProgram::Substitute(fragment, "//PT::Output::Dec", ptOrderCheckFS);
+  vtkShaderProgram::Substitute(fragment, "//PT::Output::Dec", output);
 }
 
 void OrderCheck::ReleaseGraphicsResources()

@@ -6,14 +6,15 @@
  *
  * A back-to-front order is right at a pixel iff each new fragment lies
  * entirely in front of every fragment already composited there: its exit
- * depth is at most the nearest entry depth so far. Between Begin and Finish
- * every blending drawing (ABuffer::ReadyProgram binds PT_OUTPUT to "blend +
- * check", glsl/ptOrderCheckFS.glsl) keeps that nearest entry depth per
- * pixel; a fragment whose exit depth lies behind it by more than half the
- * fragment's own length is out of order (a fragment truly out of order lies
- * at least its whole length behind: the half absorbs rounding on shared
- * faces). Depths are linear, distances along the view direction (not window
- * z, which compresses far away). Putting the fragments found out of order
+ * depth is at most the nearest entry depth so far (front to back, the
+ * mirror: its entry at least the farthest exit so far). Between Begin and
+ * Finish every blending drawing (ABuffer::ReadyProgram binds PT_OUTPUT to
+ * "blend + check", glsl/ptOrderCheckFS.glsl) keeps that nearest entry
+ * depth per pixel; a fragment whose exit depth lies behind it by more than
+ * half the fragment's own length is out of order (a fragment truly out of
+ * order lies at least its whole length behind: the half absorbs rounding
+ * on shared faces). Depths are linear, distances along the view
+ * direction (not window z, which compresses far away). Putting the fragments found out of order
  * back in their places changes a pixel by at most the sum of their
  * opacities, also kept per pixel; an atomic counter counts the pixels where
  * that sum passes 0.5/255, the violations. Fragments whose output is
@@ -99,8 +100,13 @@ public:
 
   /// The check between Begin and Finish, if any (ABuffer::ReadyProgram asks).
   static const OrderCheck* GetActive() { return Active; }
-  /// PT_OUTPUT in fragment (and the GLSL version in both) bound to blending and checking.
-  void BindOutput(std::string& vertex, std::string& fragment) const;
+  /**
+   * PT_OUTPUT in fragment (and the GLSL version in both) bound to blending
+   * and checking; with frontToBack (framebuffer fetch only) to compositing
+   * under and checking the mirrored order, and PT_SKIP_SATURATED to its
+   * skip of fragments in order on saturated pixels (ptEarlyRayTermination.h).
+   */
+  void BindOutput(std::string& vertex, std::string& fragment, bool frontToBack) const;
 
   void ReleaseGraphicsResources();
 
@@ -108,8 +114,8 @@ private:
   void ReleaseStorage();
 
   static thread_local const OrderCheck* Active;
-  // Per pixel the nearest entry depth so far and the opacity found out of
-  // order: r32ui images (Interlock, Llvmpipe), or one RG32F texture
+  // Per pixel the nearest entry depth so far (front to back the farthest
+  // exit) and the opacity found out of order: r32ui images (Interlock, Llvmpipe), or one RG32F texture
   // attached to the target (FramebufferFetch).
   GLuint Images[2] = { 0, 0 };
   GLuint FetchTexture = 0;

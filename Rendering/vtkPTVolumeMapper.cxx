@@ -2,6 +2,7 @@
 
 #include "ptABuffer.h"
 #include "ptClassicPass.h"
+#include "ptEarlyRayTermination.h"
 #include "ptExactPass.h"
 #include "ptFrameState.h"
 #include "ptIntensityPass.h"
@@ -48,6 +49,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cstdint>
 #include <cmath>
 #include <numeric>
@@ -144,6 +146,16 @@ struct vtkPTVolumeMapper::Internals
   pt::IntensityResolve IntensityResolve;
   std::vector<vtkIdType> NoOrder; // 0, 1, 2, ...: the intensity modes' slots
   pt::OrderCheck OrderCheck;
+  pt::EarlyRayTermination EarlyTermination;
+  std::vector<vtkIdType> FrontToBackOrder; // the exact method's, reversed (DrawCells)
+  // After a frame drawn front to back that skipped fewer fragments than it
+  // drew triangles (below that, measured, reading the pixels costs more
+  // than the skips save), the next frames of the same mesh, transfer
+  // function and size are drawn back to front, front to back again every
+  // TerminationRetryInterval-th.
+  static constexpr int TerminationRetryInterval = 16;
+  std::uint64_t UnpaidTermination[3] = { 0, 0, 0 };
+  int FramesSinceUnpaidTermination = -1; // -1: none remembered
   // After a check that found violations, the next frames of the same mesh,
   // transfer function and size go straight to the A-buffer, checking again
   // every CheckRetryInterval-th: each failed check is a drawing wasted.
@@ -1053,8 +1065,11 @@ bool vtkPTVolumeMapper::DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::Fra
 //     (ABuffer::ShouldTry);
 //  3. cell order, when the A-buffer did not draw the frame (and no checked
 //     image is already there).
-// Any other frame is drawn in the order SortCells chose.
-// LastOrderingUsed ends as the ordering that drew the frame.
+// Any other frame is drawn in the order SortCells chose. The exact
+// method's cell order is drawn front to back, saturated pixels skipped,
+// where early ray termination is on, supported and paid lately
+// (ptEarlyRayTermination.h). LastOrderingUsed ends as the ordering that
+// drew the frame.
 bool vtkPTVolumeMapper::DrawCells(
   vtkOpenGLRenderWindow* renWin, pt::CellPass& pass, pt::FrameState& frame)
 {
@@ -1066,6 +1081,49 @@ bool vtkPTVolumeMapper::DrawCells(
         this->SetCellCounts(frame.Counts); // as far as the drawing got, for observers
         return this->ContinueFrame(renWin, program, fraction);
       });
+  };
+  // The exact method's cell order front to back where it can skip
+  // saturated pixels (ptEarlyRayTermination.h), unless it did not pay
+  // lately: the order reversed once, the first time the cells are drawn in
+  // it. frameKey: the mesh, transfer function and size.
+  const std::uint64_t frameKey[3] = { impl.Mesh.MeshBuiltFrom, impl.Mesh.ColorsBuiltFrom,
+    (static_cast<std::uint64_t>(frame.Size[0]) << 32) | static_cast<std::uint32_t>(frame.Size[1]) };
+  bool frontToBack = this->Method == EXACT && this->EarlyRayTermination &&
+    pt::EarlyRayTermination::IsSupported();
+  if (frontToBack && std::equal(frameKey, frameKey + 3, impl.UnpaidTermination) &&
+    impl.FramesSinceUnpaidTermination >= 0 &&
+    ++impl.FramesSinceUnpaidTermination < Internals::TerminationRetryInterval)
+  {
+    frontToBack = false; // it did not pay lately
+  }
+  this->LastFrontToBack = false;
+  this->NumberOfSaturatedFragments = 0;
+  auto drawInOrder = [&]() {
+    if (!frontToBack)
+    {
+      return draw(nullptr);
+    }
+    if (!this->LastFrontToBack)
+    {
+      impl.FrontToBackOrder.assign(std::make_reverse_iterator(frame.Order + frame.NumberOfCells),
+        std::make_reverse_iterator(frame.Order));
+      frame.Order = impl.FrontToBackOrder.data();
+      this->LastFrontToBack = true;
+    }
+    impl.EarlyTermination.Begin(ostate);
+    const bool drawn = draw(nullptr);
+    const auto skipped = static_cast<vtkIdType>(impl.EarlyTermination.Finish(ostate));
+    this->NumberOfSaturatedFragments += skipped;
+    if (skipped < frame.Counts.TrianglesDrawn)
+    {
+      std::copy(frameKey, frameKey + 3, impl.UnpaidTermination);
+      impl.FramesSinceUnpaidTermination = 0;
+    }
+    else
+    {
+      impl.FramesSinceUnpaidTermination = -1;
+    }
+    return drawn;
   };
   // What draws when the A-buffer does not: the sort's order.
   const int cellOrdering = this->VisibilitySort ? ORDERING_CUSTOM : ORDERING_MPVO;
@@ -1091,14 +1149,12 @@ bool vtkPTVolumeMapper::DrawCells(
   {
     // The order SortCells chose (LastOrderingUsed says which).
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
-    return draw(nullptr);
+    return drawInOrder();
   }
 
   // 1. Automatic: the cell order, verified in the same pass (unless it
   // failed lately for this mesh, transfer function and size).
-  const std::uint64_t checkKey[3] = { impl.Mesh.MeshBuiltFrom, impl.Mesh.ColorsBuiltFrom,
-    (static_cast<std::uint64_t>(frame.Size[0]) << 32) | static_cast<std::uint32_t>(frame.Size[1]) };
-  const bool sameKey = std::equal(checkKey, checkKey + 3, impl.FailedCheck);
+  const bool sameKey = std::equal(frameKey, frameKey + 3, impl.FailedCheck);
   const bool checkFailedLately = sameKey && impl.FramesSinceFailedCheck >= 0 &&
     ++impl.FramesSinceFailedCheck < Internals::CheckRetryInterval;
   bool checkedImage = false;
@@ -1106,7 +1162,7 @@ bool vtkPTVolumeMapper::DrawCells(
   if (this->Ordering == ORDERING_AUTOMATIC && !checkFailedLately &&
     impl.OrderCheck.Begin(frame.Size[0], frame.Size[1], pt::OrderCheck::GetGuarantee(), this))
   {
-    ok = draw(nullptr);
+    ok = drawInOrder();
     this->LastNumberOfOrderViolations = static_cast<vtkIdType>(impl.OrderCheck.Finish());
     this->LastOrderingUsed = cellOrdering;
     if (!ok || this->LastRenderAborted || this->LastNumberOfOrderViolations == 0)
@@ -1127,7 +1183,7 @@ bool vtkPTVolumeMapper::DrawCells(
     if (2 * static_cast<double>(repair[2]) * repair[3] >
       static_cast<double>(frame.Size[0]) * frame.Size[1])
     {
-      std::copy(checkKey, checkKey + 3, impl.FailedCheck);
+      std::copy(frameKey, frameKey + 3, impl.FailedCheck);
       impl.FramesSinceFailedCheck = 0;
       repair[0] = repair[1] = 0;
       repair[2] = frame.Size[0];
@@ -1207,7 +1263,7 @@ bool vtkPTVolumeMapper::DrawCells(
   if (!checkedImage || tryLists)
   {
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
-    ok = draw(nullptr);
+    ok = drawInOrder();
   }
   return ok;
 }
@@ -1352,6 +1408,7 @@ void vtkPTVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   impl.Intensity.ReleaseGraphicsResources(window);
   impl.IntensityResolve.ReleaseGraphicsResources(window);
   impl.OrderCheck.ReleaseGraphicsResources();
+  impl.EarlyTermination.ReleaseGraphicsResources();
   impl.Target.ReleaseGraphicsResources(window);
   impl.GridBarsActor->ReleaseGraphicsResources(window);
   impl.Context = nullptr;
@@ -1543,4 +1600,7 @@ void vtkPTVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << this->NumberOfNonFiniteCells << ", ghost " << this->NumberOfGhostCells << ", transparent "
      << this->NumberOfTransparentCells << ", outside the view " << this->NumberOfCellsOutsideView
      << ", covering no pixel centre " << this->NumberOfCellsCoveringNoPixel << "\n";
+  os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << " (last frame "
+     << (this->LastFrontToBack ? "front to back" : "back to front") << ", "
+     << this->NumberOfSaturatedFragments << " saturated fragments skipped)\n";
 }

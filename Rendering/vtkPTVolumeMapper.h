@@ -566,7 +566,38 @@ public:
    * no pixel centre: no pixel can light, so they are not drawn (both methods).
    */
   vtkIdType GetNumberOfCellsCoveringNoPixel() const { return this->NumberOfCellsCoveringNoPixel; }
+  /**
+   * Fragments of the exact method not integrated because their pixel was
+   * already saturated (see EarlyRayTermination), over every drawing of the
+   * last Render. 0 where early ray termination was not used.
+   */
+  vtkIdType GetNumberOfSaturatedFragments() const { return this->NumberOfSaturatedFragments; }
   ///@}
+
+  /**
+   * When on (the default), the exact method draws cells in cell order front
+   * to back and skips, before its integral, every fragment of a pixel whose
+   * opacity is already at least 1 - 2^-14 (what lies behind can change it
+   * by a 64th of an 8-bit level at most), counted by
+   * GetNumberOfSaturatedFragments. It needs framebuffer fetch
+   * (GL_EXT_shader_framebuffer_fetch; Mesa's llvmpipe has it) and OpenGL
+   * 4.3, and changes nothing else: the A-buffer's drawings, the classic
+   * method and the intensity blend modes draw as before, and so does every
+   * drawing on a context without it. It pays only where many pixels
+   * saturate (reading each pixel costs a little): after a frame that
+   * skipped fewer fragments than it drew triangles, the next 15 frames of
+   * the same mesh, transfer function and size are drawn back to front, and
+   * then one front to back again. The two orders composite the same
+   * fragments in a different order, so their float images differ by
+   * rounding (at most 2^-14 besides; now and then 1/255 on a pixel of the
+   * window). GetLastFrontToBack says whether the last Render drew so. High opacity gains most; on the benchmark's
+   * non-convex meshes few pixels saturate (README, "Early ray
+   * termination").
+   */
+  vtkSetMacro(EarlyRayTermination, bool);
+  vtkGetMacro(EarlyRayTermination, bool);
+  vtkBooleanMacro(EarlyRayTermination, bool);
+  bool GetLastFrontToBack() const { return this->LastFrontToBack; }
 
   /**
    * The input's bounds over its finite points: a NaN or infinite coordinate
@@ -630,6 +661,8 @@ protected:
   bool SynchronizeTiming = false;
   bool CaptureVolumeImage = false;
   bool ReuseUnchangedImages = true;
+  bool EarlyRayTermination = true;
+  bool LastFrontToBack = false;
   bool LastImageReused = false;
   int Ordering = ORDERING_AUTOMATIC;
   int LastOrderingUsed = ORDERING_MPVO;
@@ -673,6 +706,7 @@ protected:
   vtkIdType NumberOfNonFiniteCells = 0;
   vtkIdType NumberOfGhostCells = 0;
   vtkIdType NumberOfCellsCoveringNoPixel = 0;
+  vtkIdType NumberOfSaturatedFragments = 0;
   bool LastRenderAborted = false;
   bool LastRenderFailed = false;
 

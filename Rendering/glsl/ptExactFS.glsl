@@ -173,6 +173,11 @@ void main()
   {
     discard;
   }
+#ifdef PT_SKIP_SATURATED
+  // Front to back: no integral where the pixel is already saturated
+  // (ptEarlyRayTermination.h).
+  PT_SKIP_SATURATED(entryDepth, exitDepth, 0.0);
+#endif
   // Walk the pieces from front to back, one search for the first interval;
   // after that the control points come in order.
   vec3 C = vec3(0.0);

@@ -208,6 +208,9 @@ std::string MapperMethod::FramesLine(int frames) const
     { "degenerate", mapper->GetNumberOfDegenerateCells() },
     { "non_finite", mapper->GetNumberOfNonFiniteCells() },
     { "no_pixel_centre", mapper->GetNumberOfCellsCoveringNoPixel() } };
+  // Early ray termination (exact method), from the last frame.
+  line["front_to_back"] = mapper->GetLastFrontToBack();
+  line["saturated_fragments"] = mapper->GetNumberOfSaturatedFragments();
   line["cells_in_cycles"] = mapper->GetLastNumberOfCellsInCycles();
   // Automatic ordering's check of the MPVO order, from the last frame.
   line["order_verified"] = mapper->GetLastOrderVerified();

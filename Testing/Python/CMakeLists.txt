@@ -116,3 +116,12 @@ add_test(NAME PythonPTReuse
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTReuse.py")
 set_tests_properties(PythonPTReuse PROPERTIES
   ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)
+
+# Early ray termination (TestPTEarlyRayTermination.py): the exact method
+# drawn front to back skips the fragments of saturated pixels on a dense
+# binary star, the image within 2^-14 of the one drawn back to front and
+# within 1/255 of the reference; classic and the A-buffer draw as before.
+add_test(NAME PythonPTEarlyRayTermination
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPTEarlyRayTermination.py")
+set_tests_properties(PythonPTEarlyRayTermination PROPERTIES
+  ENVIRONMENT "${PT_PYTHON_TEST_ENV}" LABELS "python;rendering" TIMEOUT 300)

@@ -58,6 +58,12 @@ class Scene:
         self.mapper.SetInputData(mesh)
         self.mapper.SetMethod(method)
         self.mapper.SetReuseUnchangedImages(reuse)
+        # Windows are compared bit for bit with a fresh mapper's, whose first
+        # frame is drawn front to back (early ray termination's probe), while
+        # a mapper's later frames of this scene, where nothing saturates, are
+        # drawn back to front: the two orders round differently (up to 1/255
+        # on some pixels), which is not what this test is about.
+        self.mapper.EarlyRayTerminationOff()
         self.property = vtkVolumeProperty()
         pt.vtkPTBuiltInScene.ConfigureProperty(self.property)
         self.volume = vtkVolume()

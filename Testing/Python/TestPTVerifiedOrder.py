@@ -27,6 +27,9 @@ Real non-convex meshes of PT_DATA_DIR (spx, fertility, screw, casting,
 bluntfin, comb; each skipped with a message when absent), both methods, one
 view: automatic equals the A-buffer within 1/255; printed: whether the order
 was verified and how many violations the check counted.
+The constructed views again nearly opaque, exact: with early ray termination
+(front to back, saturated pixels skipped, where the context has framebuffer
+fetch) (b) holds too, and fragments are skipped.
 The check needs a context that runs a pixel's fragments in primitive order
 (framebuffer fetch, fragment shader interlock, or llvmpipe); elsewhere
 automatic keeps the A-buffer, which (b) still asserts.
@@ -131,7 +134,7 @@ def concavity(dims=(2, 2, 2)):
     return append(*parts)
 
 
-def transfer_function(mesh, opacity=(0.15, 0.85)):
+def transfer_function(mesh, opacity=(0.15, 0.85), units=6.0):
     lo, hi = mesh.GetPointData().GetScalars().GetRange()
     color = vtkColorTransferFunction()
     color.AddRGBPoint(lo, 0.1, 0.2, 0.9)
@@ -144,7 +147,7 @@ def transfer_function(mesh, opacity=(0.15, 0.85)):
     prop.SetColor(color)
     prop.SetScalarOpacity(alpha)
     b = mesh.GetBounds()
-    prop.SetScalarOpacityUnitDistance(math.dist(b[0::2], b[1::2]) / 6.0)
+    prop.SetScalarOpacityUnitDistance(math.dist(b[0::2], b[1::2]) / units)
     return prop
 
 
@@ -295,6 +298,24 @@ def main():
 
     print("      repaired in a box smaller than the image: %d views" % len(repaired_in_box))
     check(len(repaired_in_box) > 0, "(c) some views are repaired in a box, the rest of the image as checked")
+
+    # Early ray termination within the check (ptEarlyRayTermination.h): the
+    # same views nearly opaque, exact, drawn front to back where the context
+    # can; a fragment skipped on a saturated pixel must not hide one out of
+    # order, so (b) must hold here too.
+    skipped, front_to_back = 0, 0
+    for name, mesh, directions in constructed:
+        prop = transfer_function(mesh, (0.9, 0.99), 60.0)
+        for direction in directions:
+            view = View(mesh, direction, args.size, prop)
+            _, automatic = compare("%s from %s, nearly opaque" % (name, direction), view, M.EXACT)
+            skipped += automatic.GetNumberOfSaturatedFragments()
+            front_to_back += automatic.GetLastFrontToBack()
+            view.close()
+    print("      nearly opaque views: %d drawn front to back, %d saturated fragments skipped"
+          % (front_to_back, skipped))
+    check(front_to_back == 0 or skipped > 0,
+          "nearly opaque views drawn front to back skip saturated fragments")
 
     overflow(constructed[0][1], 2 * args.size)
 
