@@ -28,7 +28,9 @@
  *
  * Between Begin and Finish the exact programs made (ABuffer::ReadyProgram
  * asks GetActive) blend in the shader, so the colour buffer's blending is
- * off. Raw OpenGL, as ptOrderCheck. Internal to the mapper.
+ * off. When to draw so is the mapper's (vtkPTVolumeMapper::DrawCells: not
+ * after a frame that skipped fewer fragments than it drew triangles).
+ * Raw OpenGL, as ptOrderCheck. Internal to the mapper.
  */
 #ifndef ptEarlyRayTermination_h
 #define ptEarlyRayTermination_h
@@ -61,9 +63,10 @@ public:
   /// Between Begin and Finish, the active one (ABuffer::ReadyProgram asks).
   static const EarlyRayTermination* GetActive() { return Active; }
   /**
-   * fragment's output (its //PT::Output::Dec and PT_OUTPUT) bound to
-   * compositing under the pixel's colour, and its PT_SKIP_SATURATED(entry,
-   * exit, depthError) to the skip (GLSL 4.30 in both shaders).
+   * The fragment shader's output (its //PT::Output::Dec and PT_OUTPUT)
+   * bound to compositing under the pixel's colour, and its
+   * PT_SKIP_SATURATED(entry, exit, depthError) to the skip (GLSL 4.30 in
+   * both shaders).
    */
   void BindOutput(std::string& vertex, std::string& fragment) const;
   /**
