@@ -42,6 +42,7 @@ set(headers
 # frame's state, the input caches, and one class per OpenGL pass.
 set(private_sources
   ptABuffer.cxx
+  ptAtomicCounter.cxx
   ptCellPass.cxx
   ptClassicPass.cxx
   ptEarlyRayTermination.cxx
@@ -55,6 +56,7 @@ set(private_sources
   ptRenderTarget.cxx)
 set(private_headers
   ptABuffer.h
+  ptAtomicCounter.h
   ptCellPass.h
   ptClassicPass.h
   ptEarlyRayTermination.h

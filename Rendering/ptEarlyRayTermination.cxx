@@ -30,18 +30,7 @@ bool EarlyRayTermination::IsSupported()
 
 void EarlyRayTermination::Begin(vtkOpenGLState* ostate)
 {
-  if (!this->Counter)
-  {
-    glGenBuffers(1, &this->Counter);
-    glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
-    glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_READ);
-  }
-  const GLuint zero = 0;
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
-  glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(zero), &zero);
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
-  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 2, this->Counter);
-  glMemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT);
+  this->Skipped.Begin();
   // The shader composites; the state's scope (RenderTarget::DrawScope)
   // restores blending after the frame, Finish before it.
   ostate->vtkglDisable(GL_BLEND);
@@ -55,13 +44,7 @@ std::uint64_t EarlyRayTermination::Finish(vtkOpenGLState* ostate)
     Active = nullptr;
   }
   ostate->vtkglEnable(GL_BLEND);
-  glMemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-  GLuint skipped = 0;
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
-  glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(skipped), &skipped);
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
-  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 2, 0);
-  return skipped;
+  return this->Skipped.Finish();
 }
 
 //------------------------------------------------------------------------------
@@ -93,11 +76,7 @@ void EarlyRayTermination::ReleaseGraphicsResources()
   {
     Active = nullptr;
   }
-  if (this->Counter)
-  {
-    glDeleteBuffers(1, &this->Counter);
-    this->Counter = 0;
-  }
+  this->Skipped.Release();
 }
 
 } // namespace pt

@@ -35,6 +35,8 @@
 #ifndef ptEarlyRayTermination_h
 #define ptEarlyRayTermination_h
 
+#include "ptAtomicCounter.h"
+
 #include "vtk_glew.h"
 
 #include <cstdint>
@@ -82,7 +84,7 @@ public:
 
 private:
   static thread_local const EarlyRayTermination* Active;
-  GLuint Counter = 0; // atomic counter buffer: the fragments skipped
+  AtomicCounter Skipped{ 2 }; // binding 2, beside the order check's 1
 };
 
 } // namespace pt

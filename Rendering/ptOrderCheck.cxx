@@ -87,13 +87,7 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee, vtkObject* ow
   {
     return false;
   }
-  if (!this->Counter)
-  {
-    glGenBuffers(1, &this->Counter);
-    glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
-    glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof(GLuint), nullptr, GL_DYNAMIC_READ);
-    glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
-  }
+  this->Violations.Allocate();
   const bool fetch = guarantee == Guarantee::FramebufferFetch;
   if (this->Size[0] != width || this->Size[1] != height || (fetch != (this->FetchTexture != 0)))
   {
@@ -126,12 +120,7 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee, vtkObject* ow
     this->Failed = true;
     return false;
   }
-  const GLuint zero = 0;
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
-  glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(zero), &zero);
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
-  // Atomic counter binding 1: the A-buffer's counters use binding 0.
-  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 1, this->Counter);
+  this->Violations.Begin();
   if (fetch)
   {
     // The second draw buffer of the bound target, written as it is read
@@ -148,7 +137,7 @@ bool OrderCheck::Begin(int width, int height, Guarantee guarantee, vtkObject* ow
   else
   {
     // No fragment yet: above every depth's bits; no opacity out of order.
-    const GLuint empty = 0xFFFFFFFFu;
+    const GLuint empty = 0xFFFFFFFFu, zero = 0;
     glClearTexImage(this->Images[0], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &empty);
     glClearTexImage(this->Images[1], 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
     // Image units 1 and 2: the A-buffer's resolve uses unit 0.
@@ -167,16 +156,7 @@ std::uint32_t OrderCheck::Finish()
   {
     Active = nullptr;
   }
-  if (!this->Counter)
-  {
-    return 0;
-  }
-  glMemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-  GLuint violations = 0;
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->Counter);
-  glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(violations), &violations);
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
-  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 1, 0);
+  const GLuint violations = this->Violations.Finish();
   if (this->Kind == Guarantee::FramebufferFetch)
   {
     const GLenum buffer = GL_COLOR_ATTACHMENT0;
@@ -282,11 +262,7 @@ void OrderCheck::ReleaseGraphicsResources()
     Active = nullptr;
   }
   this->ReleaseStorage();
-  if (this->Counter)
-  {
-    glDeleteBuffers(1, &this->Counter);
-    this->Counter = 0;
-  }
+  this->Violations.Release();
 }
 
 void OrderCheck::ReleaseStorage()

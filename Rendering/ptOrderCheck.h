@@ -44,6 +44,8 @@
 #ifndef ptOrderCheck_h
 #define ptOrderCheck_h
 
+#include "ptAtomicCounter.h"
+
 #include "vtk_glew.h"
 
 #include <cstdint>
@@ -120,7 +122,7 @@ private:
   GLuint Images[2] = { 0, 0 };
   GLuint FetchTexture = 0;
   bool BlendWasOn = false; // on the second draw buffer, before Begin
-  GLuint Counter = 0; // atomic counter buffer: the violations
+  AtomicCounter Violations{ 1 }; // binding 1: the A-buffer's counters use 0
   int Size[2] = { 0, 0 };
   Guarantee Kind = Guarantee::None;
   bool Failed = false;

@@ -100,7 +100,6 @@ def main():
     for method in (pt.vtkPTVolumeMapper.EXACT, pt.vtkPTVolumeMapper.CLASSIC):
         camera = vtkCamera()
         runs = []
-        skipped = []  # earlytermination: (front to back, fragments skipped) a frame
         for on in (False, True):
             mapper = pt.vtkPTVolumeMapper()
             mapper.SetInputData(mesh)
@@ -117,14 +116,15 @@ def main():
             window.SetOffScreenRendering(1)
             window.SetSize(*args.size)
             window.AddRenderer(renderer)
-            runs.append((window, renderer, mapper, [], []))
+            # wall, own times; earlytermination: (front to back, fragments skipped)
+            runs.append((window, renderer, mapper, [], [], []))
         if args.scene:
             scene.camera_from_dict(scene.read_json(os.path.join(args.scene, "camera.json")), camera)
         else:
             runs[0][1].ResetCamera()
         for step in range(args.frames + 1):
             camera.Azimuth(360.0 / (args.frames + 1))
-            for window, renderer, mapper, wall, own in runs:
+            for window, renderer, mapper, wall, own, skipped in runs:
                 if not args.scene:
                     renderer.ResetCameraClippingRange()
                 start = time.perf_counter()
@@ -136,7 +136,7 @@ def main():
                     if args.feature == "earlytermination":
                         skipped.append((mapper.GetLastFrontToBack(),
                                         mapper.GetNumberOfSaturatedFragments()))
-        (_, _, _, wall0, own0), (_, _, m1, wall1, own1) = runs
+        (_, _, _, wall0, own0, _), (_, _, m1, wall1, own1, with_it) = runs
         print("%s, %s, %s: Render median %.3f s plain, %.3f s with it (%.2fx; mapper %.3f / "
               "%.3f s; %d triangles)"
               % (name, pt.vtkPTVolumeMapper.GetMethodName(method), args.feature,
@@ -144,7 +144,6 @@ def main():
                  statistics.median(wall1) / statistics.median(wall0), statistics.median(own0),
                  statistics.median(own1), m1.GetNumberOfTrianglesDrawn()), flush=True)
         if args.feature == "earlytermination":
-            with_it = skipped[1::2]  # the runs alternate: plain, with it
             print("    with it: %d of %d frames drawn front to back, saturated fragments skipped "
                   "a frame up to %d" % (sum(f for f, _ in with_it), len(with_it),
                                         max(n for _, n in with_it)), flush=True)

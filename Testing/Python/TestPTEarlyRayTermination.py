@@ -64,19 +64,24 @@ class Scene:
         pt.vtkPTBuiltInScene.ConfigureCamera(self.renderer.GetActiveCamera(), mesh.GetBounds())
         self.renderer.ResetCameraClippingRange()
 
-    def render(self, method, ordering, termination):
-        """(float image, 8-bit window, mapper) of one frame."""
+    def show(self, method, ordering, termination):
+        """A new mapper with these settings, its volume the renderer's only prop."""
         mapper = M()
         mapper.SetInputData(self.mesh)
         mapper.SetMethod(method)
         mapper.SetOrdering(ordering)
         mapper.SetEarlyRayTermination(termination)
-        mapper.CaptureVolumeImageOn()
         volume = vtkVolume()
         volume.SetMapper(mapper)
         volume.SetProperty(self.property)
         self.renderer.RemoveAllViewProps()
         self.renderer.AddVolume(volume)
+        return mapper
+
+    def render(self, method, ordering, termination):
+        """(float image, 8-bit window, mapper) of one frame."""
+        mapper = self.show(method, ordering, termination)
+        mapper.CaptureVolumeImageOn()
         self.window.Render()
         image = to_numpy(mapper.GetLastVolumeImage()).astype(np.float64)
         window = grab_rgb(self.window).astype(np.int32)
@@ -85,15 +90,7 @@ class Scene:
 
     def two_frames(self):
         """Whether each of two frames of one exact mapper (MPVO order) was drawn front to back."""
-        mapper = M()
-        mapper.SetInputData(self.mesh)
-        mapper.SetMethod(M.EXACT)
-        mapper.SetOrdering(M.ORDERING_MPVO)
-        volume = vtkVolume()
-        volume.SetMapper(mapper)
-        volume.SetProperty(self.property)
-        self.renderer.RemoveAllViewProps()
-        self.renderer.AddVolume(volume)
+        mapper = self.show(M.EXACT, M.ORDERING_MPVO, True)
         drawn = []
         for _ in range(2):
             self.renderer.GetActiveCamera().Azimuth(1.0)
