@@ -3,6 +3,8 @@
 # own .h/.cxx pair (the comment at the top of ptrender.cxx says which).
 add_executable(ptrender
   ptrender.cxx
+  ptDeclaredSizes.cxx
+  ptDeclaredSizes.h
   ptDiagnostics.cxx
   ptDiagnostics.h
   ptHelp.cxx

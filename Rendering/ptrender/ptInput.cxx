@@ -1,5 +1,7 @@
 #include "ptInput.h"
 
+#include "ptDeclaredSizes.h"
+
 #include "vtkAppendFilter.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
@@ -49,77 +51,6 @@ std::string Lower(std::string s)
 bool OneOf(const std::string& ext, std::initializer_list<const char*> list)
 {
   return std::any_of(list.begin(), list.end(), [&](const char* e) { return ext == e; });
-}
-
-/**
- * VTK 9.2's legacy reader trusts a cell section's header, "CELLS n size"
- * (and POLYGONS, LINES, VERTICES, TRIANGLE_STRIPS): it reads the n cells'
- * counts and ids into `size` ints with no bound, so cells that do not fit
- * write past the buffer, or through a null one when size is 0 (a segfault
- * the fuzz target found, Testing/Fuzz/corpus/crash_vtk_cells_size.txt). In
- * an ASCII file the sections are checked here first: n cells, each a count
- * and that many ids, exactly `size` numbers. (Binary files and the version
- * 5 layout, OFFSETS and CONNECTIVITY arrays of given sizes, are left to
- * the reader.)
- */
-void CheckLegacyCellSections(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (int i = 0; i < 3 && std::getline(in, line); ++i)
-  {
-  }
-  line.erase(0, line.find_first_not_of(" \t\r"));
-  if (Lower(line).rfind("ascii", 0) != 0)
-  {
-    return;
-  }
-  std::string word;
-  while (in >> word)
-  {
-    if (!OneOf(word, { "CELLS", "POLYGONS", "LINES", "VERTICES", "TRIANGLE_STRIPS" }))
-    {
-      continue;
-    }
-    const std::string what = word;
-    long long n = -1, size = -1;
-    if (!(in >> n >> size) || n < 0 || size < 0)
-    {
-      Fail(path, "malformed " + what + " header (want: " + what + " n size)");
-    }
-    const auto at = in.tellg();
-    if (in >> word && word == "OFFSETS")
-    {
-      continue; // the version 5 layout
-    }
-    in.clear();
-    in.seekg(at);
-    long long used = 0;
-    for (long long c = 0; c < n; ++c)
-    {
-      long long count = -1;
-      if (!(in >> count) || count < 0 || count > size - used - 1)
-      {
-        Fail(path, what + " " + std::to_string(n) + " " + std::to_string(size) +
-            ": cell " + std::to_string(c) + " does not fit in the " + std::to_string(size) +
-            " numbers the section declares");
-      }
-      used += 1 + count;
-      for (long long k = 0; k < count; ++k)
-      {
-        long long id;
-        if (!(in >> id))
-        {
-          Fail(path, what + ": cell " + std::to_string(c) + " has fewer ids than its count");
-        }
-      }
-    }
-    if (used != size)
-    {
-      Fail(path, what + " " + std::to_string(n) + " " + std::to_string(size) + ": its cells hold " +
-          std::to_string(used) + " numbers");
-    }
-  }
 }
 
 /// Leaves of a composite data set, merged into one unstructured grid.
@@ -237,6 +168,7 @@ vtkSmartPointer<vtkDataSet> ReadDataSet(
   if (OneOf(ext, { ".vtu", ".vti", ".vts", ".vtr", ".vtp", ".vtm", ".vtpd", ".vtpc", ".pvtu",
                    ".pvti", ".pvts", ".pvtr", ".pvtp" }))
   {
+    CheckXMLDeclaredSizes(path);
     vtkNew<vtkXMLGenericDataObjectReader> reader;
     reader->SetFileName(path.c_str());
     observe(reader, clientData);
@@ -245,7 +177,7 @@ vtkSmartPointer<vtkDataSet> ReadDataSet(
   }
   else if (ext == ".vtk")
   {
-    CheckLegacyCellSections(path);
+    CheckLegacyDeclaredSizes(path);
     vtkNew<vtkGenericDataObjectReader> reader;
     reader->SetFileName(path.c_str());
     observe(reader, clientData);

@@ -61,6 +61,8 @@ set(pt_cli_render_cases
   grid_bars
   cell_scalars
   tiny_mesh
+  legacy_cells_overflow
+  declared_sizes
   progress_bar
   gl_out_of_memory)
 # Readers on ../shared/data.

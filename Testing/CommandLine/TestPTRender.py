@@ -12,6 +12,7 @@ it needs numpy, and vtkmodules with the build's projectedtetra package
 import argparse
 import json
 import os
+import struct
 import subprocess
 import sys
 import time
@@ -33,6 +34,29 @@ DATASET UNSTRUCTURED_GRID
 SCALARS temperature float 1
 LOOKUP_TABLE default
 0 0.2 0.2 0.5 0.2 0.5 0.5 1
+"""
+
+# The same cube as VTK XML, every array inline in ASCII.
+TINY_VTU = """<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">
+  <UnstructuredGrid>
+    <Piece NumberOfPoints="8" NumberOfCells="5">
+      <PointData Scalars="temperature">
+        <DataArray type="Float32" Name="temperature" format="ascii">0 0.2 0.2 0.5 0.2 0.5 0.5 1</DataArray>
+      </PointData>
+      <Points>
+        <DataArray type="Float32" NumberOfComponents="3" format="ascii">
+          0 0 0  1 0 0  0 1 0  1 1 0  0 0 1  1 0 1  0 1 1  1 1 1</DataArray>
+      </Points>
+      <Cells>
+        <DataArray type="Int64" Name="connectivity" format="ascii">
+          0 1 2 4  3 2 1 7  5 4 7 1  6 7 4 2  1 2 4 7</DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">4 8 12 16 20</DataArray>
+        <DataArray type="UInt8" Name="types" format="ascii">10 10 10 10 10</DataArray>
+      </Cells>
+    </Piece>
+  </UnstructuredGrid>
+</VTKFile>
 """
 
 TRIANGLE_ONLY = """# vtk DataFile Version 3.0
@@ -188,6 +212,73 @@ def case_malformed_vtu(c):
 
 def case_malformed_vtk(c):
     c.expect_error(["--input", c.write("broken.vtk", "garbage\n")], "broken.vtk")
+
+
+def case_legacy_cells_overflow(c):
+    """Cell sections whose cells do not fit their declared size (VTK's legacy
+    reader would write past its buffer): found as the reader finds them, by
+    the keyword's first letters in any case, and in binary files too."""
+    header = "# vtk DataFile Version 3.0\nbad cells\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+    points = "POINTS 5 float\n0 0 0 1 0 0 0 1 0 0 0 1 1 1 1\n"
+    cells = " 2 4\n4 0 1 2 3\n4 1 2 3 4\nCELL_TYPES 2\n10 10\n"
+    for keyword in ("CELLS", "cells", "CELLSd"):
+        mesh = c.write("overflow-%s.vtk" % keyword, header + points + keyword + cells)
+        c.expect_error(["--input", mesh], "CELLS 2 4", "does not fit")
+    mesh = c.write("short.vtk", header + points + "CELLS 2 12\n4 0 1 2 3\n4 1 2 3 4\n"
+                   "CELL_TYPES 2\n10 10\n")
+    c.expect_error(["--input", mesh], "CELLS 2 12", "hold 10 numbers")
+    # Fewer cell types than cells: the reader would look types up past its array.
+    mesh = c.write("types.vtk", header + points + "CELLS 2 10\n4 0 1 2 3\n4 1 2 3 4\n"
+                   "CELL_TYPES 1\n10\n")
+    c.expect_error(["--input", mesh], "CELLS declares 2 cells, CELL_TYPES 1")
+    for name, counts in (("good", (4, 4)), ("bad", (4, 9))):
+        path = c.path("binary-%s.vtk" % name)
+        with open(path, "wb") as f:
+            f.write(binary_cube(counts))
+        if name == "good":
+            c.render("--input", path, background=(0, 0, 0))
+        else:
+            c.expect_error(["--input", path], "CELLS 2 10", "cell 1 does not fit")
+
+
+def case_declared_sizes(c):
+    """Counts a file declares but cannot hold: ParaView 5.11's VTK aborts when
+    it cannot allocate for them, so each gets one clear line before any read."""
+    legacy = TINY_MESH
+    for old, new, words in (
+            ("POINTS 8", "POINTS 100000000000", ["POINTS 100000000000"]),
+            ("SCALARS temperature float 1", "SCALARS temperature float 1000000000",
+             ["SCALARS temperature with 1000000000 components"]),
+            ("POINT_DATA 8", "POINT_DATA 8\nFIELD f 1\nbig 1000000 1000000 float\n1\n"
+             "POINT_DATA 8", ["array big of 1000000 x 1000000"])):
+        check(old in legacy, "TINY_MESH lacks %r" % old)
+        mesh = c.write("legacy-%d.vtk" % len(words[0]), legacy.replace(old, new))
+        c.expect_error(["--input", mesh], "more than the file", *words)
+    xml = TINY_VTU
+    for old, new, words in (
+            ('NumberOfPoints="8"', 'NumberOfPoints="100000000000"',
+             ["NumberOfPoints 100000000000"]),
+            ('NumberOfComponents="3"', 'NumberOfComponents="1000000000"',
+             ["NumberOfComponents 1000000000"]),
+            (">4 8 12 16 20<", ">4 8 12 16 2000000000000<", ["offset 2000000000000"])):
+        check(old in xml, "TINY_VTU lacks %r" % old)
+        mesh = c.write("xml-%d.vtu" % len(words[0]), xml.replace(old, new))
+        c.expect_error(["--input", mesh], "more than the file", *words)
+    c.render("--input", c.write("cube.vtu", xml), background=(0, 0, 0))
+
+
+def binary_cube(counts):
+    """Two tetrahedra in a binary legacy file; `counts` are the cells' point counts."""
+    be = ">"
+    out = [b"# vtk DataFile Version 3.0\nbinary cells\nBINARY\nDATASET UNSTRUCTURED_GRID\n",
+           b"POINTS 5 float\n",
+           struct.pack(be + "15f", 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1),
+           b"\nCELLS 2 10\n",
+           struct.pack(be + "10i", counts[0], 0, 1, 2, 3, counts[1], 1, 2, 3, 4),
+           b"\nCELL_TYPES 2\n", struct.pack(be + "2i", 10, 10),
+           b"\nPOINT_DATA 5\nSCALARS temperature float 1\nLOOKUP_TABLE default\n",
+           struct.pack(be + "5f", 0, 0.25, 0.5, 0.75, 1), b"\n"]
+    return b"".join(out)
 
 
 def case_bad_exodus(c):
@@ -556,6 +647,9 @@ def case_tiny_mesh(c):
     mesh = c.write("cube.vtk", TINY_MESH)
     proc, _ = c.render("--input", mesh, background=(0, 0, 0))
     check("5 tetrahedra" in proc.stdout, "stdout does not report 5 tetrahedra")
+    # Names that start like a cell section's keyword are not sections.
+    named = c.write("named.vtk", TINY_MESH.replace("temperature", "cells_per_rank"))
+    c.render("--input", named, "--scalar", "cells_per_rank", background=(0, 0, 0))
     c.render("--input", mesh, "--scalar", "temperature", "--frames", 2, background=(0, 0, 0))
 
 

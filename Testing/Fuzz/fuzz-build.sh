@@ -4,9 +4,12 @@
 # modules it links, instrumented), then runs it over a copy of the seed
 # corpus for PT_FUZZ_RUNS inputs (default 20000: 98 s here, and about 2
 # minutes to build on two cores), from a fixed seed (PT_FUZZ_SEED, default
-# 1), so that a run is the same on every machine and a failure is the code's,
-# not the draw's. Any crash, sanitizer report or hang (over 10 s an input)
-# fails, and libFuzzer leaves the input as BUILD_DIR/crash-* (add it to
+# 1). The seed does not make runs the same on every machine: libFuzzer
+# mutates with values it saw compared, addresses among them, which the
+# address layout changes, so each run explores differently (CI found
+# corpus/crash_vtk_cells_keyword.txt where a run here did not). Any crash,
+# sanitizer report or hang (over 10 s an input) fails, and libFuzzer leaves
+# the input as BUILD_DIR/crash-* and prints it in base64 (add it to
 # Testing/Fuzz/corpus/ with the fix).
 #
 # usage: fuzz-build.sh SOURCE_DIR BUILD_DIR CORPUS_DIR [libFuzzer args]

@@ -1,0 +1,605 @@
+#include "ptDeclaredSizes.h"
+
+#include "ptScene.h" // For ptrender::Error
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <vector>
+
+namespace ptrender
+{
+namespace
+{
+constexpr long long Unbounded = std::numeric_limits<long long>::max();
+
+std::string Lower(std::string s)
+{
+  std::transform(
+    s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string Upper(std::string s)
+{
+  std::transform(
+    s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return s;
+}
+
+/// a x b for declared counts, saturated instead of overflowing; -1 if
+/// either is negative.
+long long Product(long long a, long long b)
+{
+  if (a < 0 || b < 0)
+  {
+    return -1;
+  }
+  if (a == 0 || b == 0)
+  {
+    return 0;
+  }
+  return a > Unbounded / b ? Unbounded : a * b;
+}
+
+long long FileBytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  return in ? static_cast<long long>(in.tellg()) : 0;
+}
+
+/// The count rule of ptDeclaredSizes.h: refuses `elements` above `limit`.
+void Bound(const std::string& path, const std::string& what, long long elements, long long limit,
+  long long fileBytes)
+{
+  if (elements < 0)
+  {
+    throw Error(2, path + ": " + what + ": a negative count");
+  }
+  if (elements > limit)
+  {
+    throw Error(2, path + ": " + what + ": more than the file's " + std::to_string(fileBytes) +
+        " bytes can hold");
+  }
+}
+
+/// Reads a legacy file's words as vtkDataReader::ReadString does.
+class LegacyScan
+{
+public:
+  explicit LegacyScan(const std::string& path)
+    : Path(path)
+    , In(path, std::ios::binary)
+    , Bytes(FileBytes(path))
+  {
+  }
+
+  void Run();
+
+private:
+  bool Word(std::string& word) { return static_cast<bool>(this->In >> std::setw(255) >> word); }
+
+  /// The next number if it is an integer, or false with the stream where it was.
+  bool Integer(long long& value)
+  {
+    const auto at = this->In.tellg();
+    if (this->In >> value)
+    {
+      return true;
+    }
+    this->In.clear();
+    this->In.seekg(at);
+    return false;
+  }
+
+  void Count(const std::string& what, long long elements, bool bits = false)
+  {
+    Bound(this->Path, what, elements, bits ? Product(8, this->Bytes) : this->Bytes, this->Bytes);
+  }
+
+  [[noreturn]] void Refuse(const std::string& what) { throw Error(2, this->Path + ": " + what); }
+
+  bool Keyword(const char* keyword) const
+  {
+    return this->LowerWord.compare(0, std::strlen(keyword), keyword) == 0;
+  }
+
+  /// "cells", "polygons", ... if the word is a cell section's keyword.
+  const char* CellSectionKeyword() const
+  {
+    for (const char* keyword : { "cells", "polygons", "lines", "vertices", "triangle_strips" })
+    {
+      if (this->Keyword(keyword))
+      {
+        return keyword;
+      }
+    }
+    return nullptr;
+  }
+
+  void CellSection(const char* keyword);
+  void FieldArrayHeader(const std::string& name);
+
+  std::string Path;
+  std::ifstream In;
+  long long Bytes;
+  std::string LowerWord; // the word being read, in lower case
+  bool Binary = false;
+  bool Version5 = false;
+  long long Attributes = 0; // the last POINT_DATA or CELL_DATA count
+  long long CellsDeclared = -1;
+  long long TypesDeclared = -1;
+};
+
+void LegacyScan::Run()
+{
+  std::string line;
+  std::getline(this->In, line);
+  int major = 0, minor = 0;
+  this->Version5 =
+    std::sscanf(line.c_str(), "# vtk DataFile Version %d.%d", &major, &minor) == 2 && major >= 5;
+  std::getline(this->In, line); // the title
+  std::string word;
+  if (!this->Word(word))
+  {
+    return;
+  }
+  this->Binary = ptrender::Lower(word).rfind("binary", 0) == 0;
+  bool afterScalars = false;
+  while (this->Word(word))
+  {
+    this->LowerWord = ptrender::Lower(word);
+    long long n = 0, m = 0, k = 0;
+    std::string name, type;
+    const bool scalars = this->Keyword("scalars");
+    if (this->Keyword("points"))
+    {
+      if (this->Integer(n))
+      {
+        this->Count("POINTS " + std::to_string(n), Product(3, n));
+      }
+    }
+    else if (const char* section = this->CellSectionKeyword())
+    {
+      this->CellSection(section);
+    }
+    else if (this->Keyword("cell_types"))
+    {
+      if (this->Integer(n))
+      {
+        this->Count("CELL_TYPES " + std::to_string(n), n);
+        this->TypesDeclared = n;
+      }
+    }
+    else if (this->Keyword("point_data") || this->Keyword("cell_data"))
+    {
+      if (this->Integer(n))
+      {
+        this->Count(Upper(this->LowerWord.substr(0, this->Keyword("cell_data") ? 9 : 10)) + " " +
+            std::to_string(n), n);
+        this->Attributes = n;
+      }
+    }
+    else if (scalars)
+    {
+      // SCALARS name type [components]
+      if (this->Word(name) && this->Word(type))
+      {
+        const bool hasComponents = this->Integer(n);
+        this->Count("SCALARS " + name + " with " + std::to_string(hasComponents ? n : 1) +
+            " components", Product(this->Attributes, hasComponents ? n : 1),
+          ptrender::Lower(type) == "bit");
+      }
+    }
+    else if (this->Keyword("color_scalars"))
+    {
+      if (this->Word(name) && this->Integer(n))
+      {
+        this->Count("COLOR_SCALARS " + name + " " + std::to_string(n), Product(this->Attributes, n));
+      }
+    }
+    else if (this->Keyword("vectors") || this->Keyword("normals") || this->Keyword("tensors"))
+    {
+      this->Word(name);
+      this->Count(Upper(this->LowerWord.substr(0, 7)) + " " + name,
+        Product(this->Attributes, this->Keyword("tensors") ? 9 : 3));
+    }
+    else if (this->Keyword("texture_coordinates"))
+    {
+      if (this->Word(name) && this->Integer(n))
+      {
+        this->Count("TEXTURE_COORDINATES " + name + " " + std::to_string(n),
+          Product(this->Attributes, n));
+      }
+    }
+    else if (this->Keyword("lookup_table"))
+    {
+      // Within SCALARS: "LOOKUP_TABLE name", its values follow; on its own:
+      // "LOOKUP_TABLE name size" and size RGBA entries.
+      if (this->Word(name) && !afterScalars && this->Integer(n))
+      {
+        this->Count("LOOKUP_TABLE " + name + " " + std::to_string(n), Product(4, n));
+      }
+    }
+    else if (this->Keyword("field"))
+    {
+      if (this->Word(name) && this->Integer(n))
+      {
+        this->Count("FIELD " + name + " " + std::to_string(n), n);
+      }
+    }
+    else if (this->Keyword("x_coordinates") || this->Keyword("y_coordinates") ||
+      this->Keyword("z_coordinates"))
+    {
+      if (this->Integer(n))
+      {
+        this->Count(Upper(this->LowerWord.substr(0, 13)) + " " + std::to_string(n), n);
+      }
+    }
+    else if (this->Keyword("dimensions"))
+    {
+      if (this->Integer(n) && this->Integer(m) && this->Integer(k))
+      {
+        this->Count("DIMENSIONS " + std::to_string(n) + " " + std::to_string(m) + " " +
+            std::to_string(k), Product(Product(n, m), k));
+      }
+    }
+    else
+    {
+      char* end = nullptr;
+      std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end)
+      {
+        this->FieldArrayHeader(word); // a word that is not a number: a name, maybe of an array
+      }
+    }
+    if (this->CellsDeclared >= 0 && this->TypesDeclared >= 0 &&
+      this->CellsDeclared != this->TypesDeclared)
+    {
+      this->Refuse("CELLS declares " + std::to_string(this->CellsDeclared) + " cells, CELL_TYPES " +
+        std::to_string(this->TypesDeclared));
+    }
+    afterScalars = scalars;
+  }
+}
+
+/**
+ * A FIELD array's header, "name components tuples type": a name followed
+ * by two integers and one of VTK's type names.
+ */
+void LegacyScan::FieldArrayHeader(const std::string& name)
+{
+  static const char* const types[] = { "bit", "unsigned_char", "char", "signed_char", "short",
+    "unsigned_short", "int", "unsigned_int", "long", "unsigned_long", "vtktypeint64",
+    "vtktypeuint64", "float", "double", "vtkidtype", "string", "utf8_string", "variant" };
+  const auto at = this->In.tellg();
+  long long components = 0, tuples = 0;
+  std::string type;
+  if (this->Integer(components) && this->Integer(tuples) && this->Word(type))
+  {
+    type = ptrender::Lower(type);
+    if (std::any_of(std::begin(types), std::end(types), [&](const char* t) { return type == t; }))
+    {
+      this->Count("array " + name + " of " + std::to_string(components) + " x " +
+          std::to_string(tuples), Product(components, tuples), type == "bit");
+      return;
+    }
+  }
+  this->In.clear();
+  this->In.seekg(at);
+}
+
+/**
+ * "CELLS n size" and the like. Before version 5 the reader reads each cell's
+ * count and ids into the next of `size` ints (ASCII) or reads `size` ints and
+ * walks them by the counts (binary), with no bound; so the cells must be
+ * exactly n counts each followed by its ids, `size` numbers in all. A
+ * number that does not parse inside the declared size stops the reader with
+ * its own error (or is a name's neighbour, not a section): left to it.
+ */
+void LegacyScan::CellSection(const char* keyword)
+{
+  const auto afterWord = this->In.tellg();
+  long long n = -1, size = -1;
+  if (!this->Integer(n) || !this->Integer(size))
+  {
+    this->In.clear();
+    this->In.seekg(afterWord);
+    return;
+  }
+  const std::string what = Upper(keyword) + " " + std::to_string(n) + " " + std::to_string(size);
+  if (n < 0 || size < 0)
+  {
+    this->Refuse("malformed cell section header '" + what + "'");
+  }
+  this->Count(what, std::max(n, size));
+  if (this->Version5)
+  {
+    return; // OFFSETS and CONNECTIVITY arrays of these declared sizes
+  }
+  const auto doesNotFit = [&](long long c) {
+    this->Refuse(what + ": cell " + std::to_string(c) + " does not fit in the " +
+      std::to_string(size) + " numbers the section declares");
+  };
+  if (this->Binary)
+  {
+    this->In.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(size) * 4);
+    if (!this->In.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
+    {
+      this->In.clear();
+      this->In.seekg(0, std::ios::end);
+      return; // a short file: the reader says so
+    }
+    long long c = 0;
+    for (long long used = 0; used < size; ++c)
+    {
+      const unsigned char* b = &bytes[static_cast<std::size_t>(used) * 4];
+      const long long count = static_cast<std::int32_t>((std::uint32_t(b[0]) << 24) |
+        (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
+      if (count < 0 || count > size - used - 1)
+      {
+        doesNotFit(c);
+      }
+      used += 1 + count;
+    }
+    if (c != n)
+    {
+      this->Refuse(what + ": its numbers hold " + std::to_string(c) + " cells");
+    }
+  }
+  else
+  {
+    long long used = 0;
+    bool parsed = true;
+    for (long long c = 0; c < n && parsed; ++c)
+    {
+      long long count = -1;
+      if (used >= size)
+      {
+        doesNotFit(c);
+      }
+      if (!(this->In >> count))
+      {
+        parsed = false;
+        break;
+      }
+      if (count < 0 || count > size - used - 1)
+      {
+        doesNotFit(c);
+      }
+      used += 1 + count;
+      long long id;
+      for (long long i = 0; i < count && parsed; ++i)
+      {
+        parsed = static_cast<bool>(this->In >> id);
+      }
+    }
+    if (!parsed)
+    {
+      this->In.clear();
+      this->In.seekg(afterWord);
+      return;
+    }
+    if (used != size)
+    {
+      this->Refuse(what + ": its cells hold " + std::to_string(used) + " numbers");
+    }
+  }
+  if (std::strcmp(keyword, "cells") == 0)
+  {
+    this->CellsDeclared = n;
+  }
+}
+
+/// A tag's attributes, name="value" or name='value'.
+std::map<std::string, std::string> Attributes(const std::string& tag)
+{
+  std::map<std::string, std::string> attributes;
+  std::size_t i = 0;
+  while (true)
+  {
+    const std::size_t eq = tag.find('=', i);
+    if (eq == std::string::npos)
+    {
+      break;
+    }
+    std::size_t nameEnd = eq;
+    while (nameEnd > i && std::isspace(static_cast<unsigned char>(tag[nameEnd - 1])))
+    {
+      --nameEnd;
+    }
+    std::size_t nameStart = nameEnd;
+    while (nameStart > i && !std::isspace(static_cast<unsigned char>(tag[nameStart - 1])))
+    {
+      --nameStart;
+    }
+    std::size_t quote = tag.find_first_not_of(" \t\r\n", eq + 1);
+    if (quote == std::string::npos || (tag[quote] != '"' && tag[quote] != '\''))
+    {
+      break;
+    }
+    const std::size_t close = tag.find(tag[quote], quote + 1);
+    if (close == std::string::npos)
+    {
+      break;
+    }
+    attributes[tag.substr(nameStart, nameEnd - nameStart)] = tag.substr(quote + 1, close - quote - 1);
+    i = close + 1;
+  }
+  return attributes;
+}
+
+long long Integer(const std::map<std::string, std::string>& attributes, const char* name,
+  long long otherwise = 0)
+{
+  const auto it = attributes.find(name);
+  if (it == attributes.end())
+  {
+    return otherwise;
+  }
+  const long long value = std::strtoll(it->second.c_str(), nullptr, 10);
+  return value < 0 ? 0 : value;
+}
+
+/// Points and cells of an Extent="x0 x1 y0 y1 z0 z1".
+void ExtentCounts(const std::string& extent, long long& points, long long& cells)
+{
+  long long e[6] = { 0, 0, 0, 0, 0, 0 };
+  const char* s = extent.c_str();
+  for (long long& v : e)
+  {
+    char* end = nullptr;
+    v = std::strtoll(s, &end, 10);
+    s = end;
+  }
+  points = 1;
+  cells = 1;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const long long lo = e[2 * axis], hi = e[2 * axis + 1];
+    // hi - lo + 1 in unsigned arithmetic, which cannot overflow here.
+    const unsigned long long span =
+      hi < lo ? 0 : static_cast<unsigned long long>(hi) - static_cast<unsigned long long>(lo);
+    const long long count = hi < lo ? 0
+      : span >= static_cast<unsigned long long>(Unbounded) ? Unbounded
+                                                           : static_cast<long long>(span) + 1;
+    points = Product(points, count);
+    cells = Product(cells, std::max(count - 1, 1LL));
+  }
+}
+}
+
+void CheckLegacyDeclaredSizes(const std::string& path)
+{
+  LegacyScan(path).Run();
+}
+
+void CheckXMLDeclaredSizes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const long long fileBytes = FileBytes(path);
+  std::streambuf* buffer = in.rdbuf();
+  long long limit = Product(8, fileBytes);
+  long long points = 0, cells = 0;
+  std::string section, tag, offsets;
+  bool inOffsets = false;
+  const auto check = [&](const std::string& what, long long elements) {
+    Bound(path, what, elements, limit, fileBytes);
+  };
+  for (int c = buffer->sbumpc(); c != std::char_traits<char>::eof(); c = buffer->sbumpc())
+  {
+    if (c != '<')
+    {
+      if (inOffsets)
+      {
+        offsets.push_back(static_cast<char>(c));
+      }
+      continue;
+    }
+    if (inOffsets)
+    {
+      // The reader allocates connectivity for the last offset: bound them all.
+      const char* s = offsets.c_str();
+      for (char* end = nullptr;; s = end)
+      {
+        const long long value = std::strtoll(s, &end, 10);
+        if (end == s)
+        {
+          break;
+        }
+        check("offset " + std::to_string(value), value);
+      }
+      inOffsets = false;
+      offsets.clear();
+    }
+    tag.clear();
+    for (c = buffer->sbumpc(); c != std::char_traits<char>::eof() && c != '>'; c = buffer->sbumpc())
+    {
+      if (tag.size() > (1 << 20))
+      {
+        return; // not a tag of VTK's: the reader fails on it
+      }
+      tag.push_back(static_cast<char>(c));
+    }
+    if (tag.empty() || tag[0] == '?' || tag[0] == '!' || tag[0] == '/')
+    {
+      continue;
+    }
+    const std::size_t nameEnd = tag.find_first_of(" \t\r\n/");
+    const std::string name = tag.substr(0, nameEnd);
+    const bool selfClosing = tag.back() == '/';
+    const auto attributes = Attributes(nameEnd == std::string::npos ? "" : tag.substr(nameEnd));
+    if (name == "AppendedData")
+    {
+      return; // raw bytes follow
+    }
+    if (name == "VTKFile" && attributes.count("compressor"))
+    {
+      limit = Product(1LL << 15, fileBytes);
+    }
+    if (attributes.count("WholeExtent"))
+    {
+      long long p = 0, q = 0;
+      ExtentCounts(attributes.at("WholeExtent"), p, q);
+      check(name + " WholeExtent " + attributes.at("WholeExtent"), p);
+    }
+    if (name == "Piece")
+    {
+      points = Integer(attributes, "NumberOfPoints");
+      cells = 0;
+      for (const char* kind :
+        { "NumberOfCells", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+      {
+        const long long n = Integer(attributes, kind);
+        check(std::string("Piece ") + kind + " " + std::to_string(n), n);
+        cells = std::max(cells, n);
+      }
+      check("Piece NumberOfPoints " + std::to_string(points), points);
+      if (attributes.count("Extent"))
+      {
+        ExtentCounts(attributes.at("Extent"), points, cells);
+        check("Piece Extent " + attributes.at("Extent"), points);
+      }
+    }
+    else if (name == "DataArray" || name == "Array")
+    {
+      const long long components = Integer(attributes, "NumberOfComponents", 1);
+      const auto arrayName = attributes.count("Name") ? attributes.at("Name") : std::string();
+      const std::string what = "DataArray" + (arrayName.empty() ? "" : " '" + arrayName + "'");
+      long long tuples = 0;
+      if (attributes.count("NumberOfTuples"))
+      {
+        tuples = Integer(attributes, "NumberOfTuples");
+      }
+      else if (section == "PointData" || section == "Points" || section == "Coordinates")
+      {
+        tuples = points;
+      }
+      else if (section == "CellData" || arrayName == "offsets" || arrayName == "types")
+      {
+        tuples = cells;
+      }
+      check(what + " NumberOfComponents " + std::to_string(components), components);
+      check(what + " of " + std::to_string(components) + " x " + std::to_string(tuples),
+        Product(components, tuples));
+      inOffsets = !selfClosing && arrayName == "offsets" && attributes.count("format") &&
+        attributes.at("format") == "ascii";
+    }
+    else if (!selfClosing &&
+      (name == "PointData" || name == "CellData" || name == "Points" || name == "Cells" ||
+        name == "Verts" || name == "Lines" || name == "Strips" || name == "Polys" ||
+        name == "FieldData" || name == "Coordinates"))
+    {
+      section = name;
+    }
+  }
+}
+}
