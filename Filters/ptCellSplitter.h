@@ -22,6 +22,7 @@
 #include "vtkDataSet.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
@@ -509,13 +510,28 @@ private:
   }
 
   /// VTK_POLYHEDRON from its face stream: cone from the smallest id over the
-  /// faces that miss it, faces as fans from their smallest id.
+  /// faces that miss it, faces as fans from their smallest id. The stream is
+  /// read from the grid's faces and face locations, each count checked
+  /// against the faces array's end: vtkUnstructuredGrid::GetFaceStream
+  /// trusts them (a polyhedron without faces, face location -1, reads before
+  /// the array; a face count too large, past it).
   Result SplitPolyhedron(vtkIdType cellId)
   {
-    vtkIdType nfaces = 0;
-    const vtkIdType* stream = nullptr;
-    this->Grid->GetFaceStream(cellId, nfaces, stream);
-    if (nfaces <= 0 || !stream)
+    vtkIdTypeArray* locations = this->Grid->GetFaceLocations();
+    vtkIdTypeArray* faces = this->Grid->GetFaces();
+    if (!locations || !faces || cellId >= locations->GetNumberOfValues())
+    {
+      return INVALID;
+    }
+    const vtkIdType at = locations->GetValue(cellId);
+    const vtkIdType* end = faces->GetPointer(0) + faces->GetNumberOfValues();
+    if (at < 0 || at >= faces->GetNumberOfValues())
+    {
+      return INVALID;
+    }
+    const vtkIdType* stream = faces->GetPointer(at) + 1;
+    const vtkIdType nfaces = stream[-1];
+    if (nfaces <= 0)
     {
       return INVALID;
     }
@@ -523,8 +539,12 @@ private:
     const vtkIdType* f = stream;
     for (vtkIdType i = 0; i < nfaces; ++i)
     {
+      if (f >= end)
+      {
+        return INVALID;
+      }
       const vtkIdType n = *f++;
-      if (n < 3 || !this->IdsValid(n, f))
+      if (n < 3 || n > end - f || !this->IdsValid(n, f))
       {
         return INVALID;
       }

@@ -70,6 +70,44 @@ void Bound(const std::string& path, const std::string& what, long long elements,
   }
 }
 
+/// A big-endian integer of `bytes` (4 or 8) bytes, as legacy binary files store them.
+long long BigEndian(const unsigned char* b, int bytes)
+{
+  std::uint64_t v = 0;
+  for (int i = 0; i < bytes; ++i)
+  {
+    v = (v << 8) | b[i];
+  }
+  return bytes == 4 ? static_cast<long long>(static_cast<std::int32_t>(v))
+                    : static_cast<long long>(v);
+}
+
+/**
+ * Whether a polyhedron's ids are a face stream VTK can walk: vtkUnstructuredGrid::
+ * SetCells (DecomposeAPolyhedronCell) reads the first id as the number of
+ * faces, then each face's count and ids, with no bound, so a cell with no
+ * ids, or faces that run past its ids, reads and copies beyond them (a
+ * segfault in ptrender for a polyhedron of no ids).
+ */
+bool FaceStreamFits(const std::vector<long long>& ids)
+{
+  if (ids.empty())
+  {
+    return false;
+  }
+  std::size_t at = 1;
+  for (long long face = 0; face < ids[0]; ++face)
+  {
+    if (at >= ids.size() || ids[at] < 0 ||
+      static_cast<unsigned long long>(ids[at]) > ids.size() - at - 1)
+    {
+      return false;
+    }
+    at += 1 + static_cast<std::size_t>(ids[at]);
+  }
+  return true;
+}
+
 /// Reads a legacy file's words as vtkDataReader::ReadString does.
 class LegacyScan
 {
@@ -125,6 +163,8 @@ private:
   }
 
   void CellSection(const char* keyword);
+  void Version5Cells(long long n, long long size);
+  void CellTypes(long long n);
   void FieldArrayHeader(const std::string& name);
 
   std::string Path;
@@ -136,6 +176,9 @@ private:
   long long Attributes = 0; // the last POINT_DATA or CELL_DATA count
   long long CellsDeclared = -1;
   long long TypesDeclared = -1;
+  /// For each cell of the CELLS section, whether its ids are a face stream
+  /// (FaceStreamFits): CELL_TYPES says which must be.
+  std::vector<bool> FaceStreams;
 };
 
 void LegacyScan::Run()
@@ -176,6 +219,7 @@ void LegacyScan::Run()
       {
         this->Count("CELL_TYPES " + std::to_string(n), n);
         this->TypesDeclared = n;
+        this->CellTypes(n);
       }
     }
     else if (this->Keyword("point_data") || this->Keyword("cell_data"))
@@ -320,10 +364,20 @@ void LegacyScan::CellSection(const char* keyword)
     this->Refuse("malformed cell section header '" + what + "'");
   }
   this->Count(what, std::max(n, size));
+  const bool cells = std::strcmp(keyword, "cells") == 0;
+  if (cells)
+  {
+    this->FaceStreams.assign(static_cast<std::size_t>(n), false);
+  }
   if (this->Version5)
   {
-    return; // OFFSETS and CONNECTIVITY arrays of these declared sizes
+    if (cells)
+    {
+      this->Version5Cells(n, size);
+    }
+    return;
   }
+  std::vector<long long> ids; // the cell's, kept for FaceStreams
   const auto doesNotFit = [&](long long c) {
     this->Refuse(what + ": cell " + std::to_string(c) + " does not fit in the " +
       std::to_string(size) + " numbers the section declares");
@@ -342,11 +396,19 @@ void LegacyScan::CellSection(const char* keyword)
     for (long long used = 0; used < size; ++c)
     {
       const unsigned char* b = &bytes[static_cast<std::size_t>(used) * 4];
-      const long long count = static_cast<std::int32_t>((std::uint32_t(b[0]) << 24) |
-        (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
+      const long long count = BigEndian(b, 4);
       if (count < 0 || count > size - used - 1)
       {
         doesNotFit(c);
+      }
+      if (cells && c < n)
+      {
+        ids.resize(static_cast<std::size_t>(count));
+        for (long long i = 0; i < count; ++i)
+        {
+          ids[static_cast<std::size_t>(i)] = BigEndian(b + 4 * (i + 1), 4);
+        }
+        this->FaceStreams[static_cast<std::size_t>(c)] = FaceStreamFits(ids);
       }
       used += 1 + count;
     }
@@ -376,10 +438,14 @@ void LegacyScan::CellSection(const char* keyword)
         doesNotFit(c);
       }
       used += 1 + count;
-      long long id;
+      ids.resize(static_cast<std::size_t>(count));
       for (long long i = 0; i < count && parsed; ++i)
       {
-        parsed = static_cast<bool>(this->In >> id);
+        parsed = static_cast<bool>(this->In >> ids[static_cast<std::size_t>(i)]);
+      }
+      if (cells && parsed)
+      {
+        this->FaceStreams[static_cast<std::size_t>(c)] = FaceStreamFits(ids);
       }
     }
     if (!parsed)
@@ -393,9 +459,114 @@ void LegacyScan::CellSection(const char* keyword)
       this->Refuse(what + ": its cells hold " + std::to_string(used) + " numbers");
     }
   }
-  if (std::strcmp(keyword, "cells") == 0)
+  if (cells)
   {
     this->CellsDeclared = n;
+  }
+}
+
+/**
+ * Version 5's "CELLS n size" is followed by "OFFSETS type" with n values and
+ * "CONNECTIVITY type" with size ids (ASCII, or big-endian vtktypeint64 or
+ * vtktypeint32). They are read here only to find each cell's ids for
+ * FaceStreams; offsets that do not rise within the connectivity are
+ * refused. Anything else is left to the reader.
+ */
+void LegacyScan::Version5Cells(long long n, long long size)
+{
+  const auto readArray = [&](const char* name, long long count, std::vector<long long>& values) {
+    std::string word, type;
+    if (!this->Word(word) || ptrender::Lower(word) != name || !this->Word(type))
+    {
+      return false;
+    }
+    type = ptrender::Lower(type);
+    values.resize(static_cast<std::size_t>(count));
+    if (!this->Binary)
+    {
+      for (long long& v : values)
+      {
+        if (!(this->In >> v))
+        {
+          return false;
+        }
+      }
+      return true;
+    }
+    const int bytes = type == "vtktypeint64" ? 8 : type == "vtktypeint32" || type == "int" ? 4 : 0;
+    if (bytes == 0)
+    {
+      return false;
+    }
+    this->In.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    std::vector<unsigned char> raw(static_cast<std::size_t>(count) * bytes);
+    if (!this->In.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
+    {
+      return false;
+    }
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      values[i] = BigEndian(&raw[i * bytes], bytes);
+    }
+    return true;
+  };
+  std::vector<long long> offsets, connectivity;
+  if (!readArray("offsets", n, offsets) || !readArray("connectivity", size, connectivity))
+  {
+    this->In.clear();
+    return; // the reader reports what it cannot read
+  }
+  for (std::size_t c = 0; c + 1 < offsets.size(); ++c)
+  {
+    if (offsets[c] < 0 || offsets[c] > offsets[c + 1] || offsets[c + 1] > size)
+    {
+      this->Refuse("CELLS " + std::to_string(n) + " " + std::to_string(size) + ": OFFSETS " +
+        std::to_string(offsets[c]) + " " + std::to_string(offsets[c + 1]) +
+        " do not rise within the CONNECTIVITY's " + std::to_string(size) + " ids");
+    }
+    this->FaceStreams[c] = FaceStreamFits(std::vector<long long>(
+      connectivity.begin() + offsets[c], connectivity.begin() + offsets[c + 1]));
+  }
+}
+
+/**
+ * CELL_TYPES' n types (ASCII, or big-endian 4-byte ints): each polyhedron
+ * (VTK_POLYHEDRON, 42) must be a face stream its ids hold (FaceStreamFits).
+ */
+void LegacyScan::CellTypes(long long n)
+{
+  constexpr long long polyhedron = 42; // VTK_POLYHEDRON
+  std::vector<unsigned char> raw;
+  if (this->Binary)
+  {
+    this->In.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    raw.resize(static_cast<std::size_t>(n) * 4);
+    if (!this->In.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
+    {
+      this->In.clear();
+      return; // a short file: the reader says so
+    }
+  }
+  for (long long c = 0; c < n; ++c)
+  {
+    long long type = 0;
+    if (this->Binary)
+    {
+      type = BigEndian(&raw[static_cast<std::size_t>(c) * 4], 4);
+    }
+    else if (!(this->In >> type))
+    {
+      this->In.clear();
+      return;
+    }
+    if (type == polyhedron &&
+      (c >= static_cast<long long>(this->FaceStreams.size()) ||
+        !this->FaceStreams[static_cast<std::size_t>(c)]))
+    {
+      this->Refuse("cell " + std::to_string(c) +
+        " is a polyhedron (type 42) whose ids are not a face stream (faces, then each "
+        "face's count and ids) that fits them");
+    }
   }
 }
 
@@ -475,6 +646,76 @@ void ExtentCounts(const std::string& extent, long long& points, long long& cells
     cells = Product(cells, std::max(count - 1, 1LL));
   }
 }
+
+/// The integers of an ASCII array's text, up to the first that does not parse.
+std::vector<long long> Numbers(const std::string& text)
+{
+  std::vector<long long> values;
+  const char* s = text.c_str();
+  for (char* end = nullptr;; s = end)
+  {
+    const long long value = std::strtoll(s, &end, 10);
+    if (end == s)
+    {
+      break;
+    }
+    values.push_back(value);
+  }
+  return values;
+}
+
+/**
+ * A Piece's polyhedra (ASCII faces and faceoffsets), as
+ * vtkXMLUnstructuredDataReader::ReadFaceArray reads them: it reads as many
+ * faces as the last face offset that is not -1, then walks them from their
+ * start, for each cell whose face offset is not -1, by the cell's face count
+ * and each face's point count, with no bound (and adds the piece's first
+ * point id to the ids it passes, writing past the array for a later piece).
+ * A face count of 6 x 10^8 segfaulted ptrender. The walk must stay within
+ * the faces read; arrays too short are the reader's own error.
+ */
+void CheckXMLFaces(const std::string& path, const std::vector<long long>& faces,
+  const std::vector<long long>& faceOffsets, long long numberOfCells)
+{
+  if (numberOfCells <= 0 || static_cast<long long>(faceOffsets.size()) < numberOfCells)
+  {
+    return;
+  }
+  long long read = -1;
+  for (long long cell = numberOfCells - 1; cell >= 0 && read < 0; --cell)
+  {
+    read = std::max(read, faceOffsets[static_cast<std::size_t>(cell)]);
+  }
+  if (read <= 0 || read > static_cast<long long>(faces.size()))
+  {
+    return;
+  }
+  const std::size_t length = static_cast<std::size_t>(read);
+  std::size_t at = 0;
+  for (std::size_t cell = 0; cell < static_cast<std::size_t>(numberOfCells); ++cell)
+  {
+    if (faceOffsets[cell] < 0)
+    {
+      continue;
+    }
+    const std::size_t start = at;
+    bool fits = at < length && faces[at] >= 0;
+    const long long faceCount = fits ? faces[at] : 0;
+    ++at;
+    for (long long face = 0; fits && face < faceCount; ++face)
+    {
+      fits = at < length && faces[at] >= 0 &&
+        static_cast<unsigned long long>(faces[at]) <= length - at - 1;
+      at += fits ? 1 + static_cast<std::size_t>(faces[at]) : 0;
+    }
+    if (!fits)
+    {
+      throw Error(2, path + ": cell " + std::to_string(cell) + " is a polyhedron whose faces (from " +
+          std::to_string(start) + ") run past the " + std::to_string(length) +
+          " values its faceoffsets say the faces array holds");
+    }
+  }
+}
 }
 
 void CheckLegacyDeclaredSizes(const std::string& path)
@@ -489,8 +730,11 @@ void CheckXMLDeclaredSizes(const std::string& path)
   std::streambuf* buffer = in.rdbuf();
   long long limit = Product(8, fileBytes);
   long long points = 0, cells = 0;
-  std::string section, tag, offsets;
-  bool inOffsets = false;
+  std::string section, tag;
+  // An ASCII array whose values are checked: its name and text.
+  std::string collecting, text;
+  std::vector<long long> faces, faceOffsets;
+  bool haveFaces = false, haveFaceOffsets = false;
   const auto check = [&](const std::string& what, long long elements) {
     Bound(path, what, elements, limit, fileBytes);
   };
@@ -498,27 +742,40 @@ void CheckXMLDeclaredSizes(const std::string& path)
   {
     if (c != '<')
     {
-      if (inOffsets)
+      if (!collecting.empty())
       {
-        offsets.push_back(static_cast<char>(c));
+        text.push_back(static_cast<char>(c));
       }
       continue;
     }
-    if (inOffsets)
+    if (!collecting.empty())
     {
-      // The reader allocates connectivity for the last offset: bound them all.
-      const char* s = offsets.c_str();
-      for (char* end = nullptr;; s = end)
+      const std::vector<long long> values = Numbers(text);
+      if (collecting == "offsets")
       {
-        const long long value = std::strtoll(s, &end, 10);
-        if (end == s)
+        // The reader allocates connectivity for the last offset: bound them all.
+        for (const long long value : values)
         {
-          break;
+          check("offset " + std::to_string(value), value);
         }
-        check("offset " + std::to_string(value), value);
       }
-      inOffsets = false;
-      offsets.clear();
+      else if (collecting == "faces")
+      {
+        faces = values;
+        haveFaces = true;
+      }
+      else
+      {
+        faceOffsets = values;
+        haveFaceOffsets = true;
+      }
+      if (haveFaces && haveFaceOffsets)
+      {
+        CheckXMLFaces(path, faces, faceOffsets, cells);
+        haveFaces = haveFaceOffsets = false;
+      }
+      collecting.clear();
+      text.clear();
     }
     tag.clear();
     for (c = buffer->sbumpc(); c != std::char_traits<char>::eof() && c != '>'; c = buffer->sbumpc())
@@ -555,6 +812,7 @@ void CheckXMLDeclaredSizes(const std::string& path)
     {
       points = Integer(attributes, "NumberOfPoints");
       cells = 0;
+      haveFaces = haveFaceOffsets = false;
       for (const char* kind :
         { "NumberOfCells", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
       {
@@ -590,8 +848,17 @@ void CheckXMLDeclaredSizes(const std::string& path)
       check(what + " NumberOfComponents " + std::to_string(components), components);
       check(what + " of " + std::to_string(components) + " x " + std::to_string(tuples),
         Product(components, tuples));
-      inOffsets = !selfClosing && arrayName == "offsets" && attributes.count("format") &&
-        attributes.at("format") == "ascii";
+      // VTK reads an array's text as ASCII unless its format is "binary", or
+      // "appended" with an offset (any other format too).
+      const std::string format = attributes.count("format") ? attributes.at("format") : "";
+      const bool ascii =
+        format != "binary" && !(format == "appended" && attributes.count("offset"));
+      if (!selfClosing && ascii &&
+        (arrayName == "offsets" ||
+          (section == "Cells" && (arrayName == "faces" || arrayName == "faceoffsets"))))
+      {
+        collecting = arrayName;
+      }
     }
     else if (!selfClosing &&
       (name == "PointData" || name == "CellData" || name == "Points" || name == "Cells" ||

@@ -32,7 +32,9 @@ namespace ptrender
  * LOOKUP_TABLE's size), FIELD arrays, DIMENSIONS and X/Y/Z_COORDINATES
  * against the count rule; every cell section (CELLS, POLYGONS, LINES,
  * VERTICES, TRIANGLE_STRIPS, ASCII or binary) holding its n cells in exactly
- * its declared numbers; CELL_TYPES declaring as many cells as CELLS.
+ * its declared numbers; CELL_TYPES declaring as many cells as CELLS; each
+ * polyhedron (type 42) a face stream its ids hold (VTK walks it unbounded),
+ * in version 5 too, whose OFFSETS must rise within the CONNECTIVITY.
  * Keywords are found as the reader finds them: a word of at most 255
  * characters compared in lower case by its first letters ("CELLSd" is a
  * cell section to VTK), followed by the numbers it declares; a word
@@ -45,8 +47,10 @@ void CheckLegacyDeclaredSizes(const std::string& path);
  * Lines, Strips, Polys) and Extent, WholeExtent, each DataArray's
  * NumberOfComponents times its tuples (NumberOfTuples, or its section's
  * points or cells), and an ASCII offsets array's values (the reader
- * allocates connectivity for the last one). Stops at AppendedData (raw
- * bytes follow); binary inline blocks' headers are left to the reader.
+ * allocates connectivity for the last one), and ASCII polyhedra: the walk
+ * of the faces array by each polyhedron's face and point counts stays
+ * within it. Stops at AppendedData (raw bytes follow); binary inline
+ * blocks (their headers, binary faces) are left to the reader.
  */
 void CheckXMLDeclaredSizes(const std::string& path);
 }

@@ -63,6 +63,7 @@ set(pt_cli_render_cases
   tiny_mesh
   legacy_cells_overflow
   declared_sizes
+  polyhedra
   progress_bar
   gl_out_of_memory)
 # Readers on ../shared/data.

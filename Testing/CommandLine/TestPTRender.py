@@ -267,6 +267,79 @@ def case_declared_sizes(c):
     c.render("--input", c.write("cube.vtu", xml), background=(0, 0, 0))
 
 
+# A unit cube as one polyhedron: 6 faces, each a count and its 4 ids.
+CUBE_FACES = [6, 4, 0, 2, 3, 1, 4, 4, 5, 7, 6, 4, 0, 1, 5, 4, 4, 2, 6, 7, 3, 4, 0, 4, 6, 2,
+              4, 1, 3, 7, 5]
+CUBE_CORNERS = "0 0 0 1 0 0 0 1 0 1 1 0 0 0 1 1 0 1 0 1 1 1 1 1"
+
+
+def polyhedron_vtk(stream, version="3.0"):
+    """The cube as one VTK_POLYHEDRON cell of ids `stream`, legacy ASCII."""
+    head = ("# vtk DataFile Version %s\npolyhedron\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+            "POINTS 8 float\n%s\n" % (version, CUBE_CORNERS))
+    ids = " ".join(map(str, stream))
+    if version.startswith("5"):
+        cells = ("CELLS 2 %d\nOFFSETS vtktypeint64\n0 %d\nCONNECTIVITY vtktypeint64\n%s\n"
+                 % (len(stream), len(stream), ids))
+    else:
+        cells = "CELLS 1 %d\n%d %s\n" % (len(stream) + 1, len(stream), ids)
+    return (head + cells + "CELL_TYPES 1\n42\nPOINT_DATA 8\nSCALARS s float 1\n"
+            "LOOKUP_TABLE default\n0 0.1 0.2 0.3 0.4 0.5 0.6 1\n")
+
+
+def polyhedron_vtu(faces, faceoffset):
+    """The cube as one VTK_POLYHEDRON cell in VTK XML, faces inline in ASCII."""
+    return ("""<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">
+  <UnstructuredGrid>
+    <Piece NumberOfPoints="8" NumberOfCells="1">
+      <PointData Scalars="s">
+        <DataArray type="Float32" Name="s" format="ascii">0 0.1 0.2 0.3 0.4 0.5 0.6 1</DataArray>
+      </PointData>
+      <Points>
+        <DataArray type="Float32" NumberOfComponents="3" format="ascii">%s</DataArray>
+      </Points>
+      <Cells>
+        <DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3 4 5 6 7</DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">8</DataArray>
+        <DataArray type="UInt8" Name="types" format="ascii">42</DataArray>
+        <DataArray type="Int64" Name="faces" format="ascii">%s</DataArray>
+        <DataArray type="Int64" Name="faceoffsets" format="ascii">%d</DataArray>
+      </Cells>
+    </Piece>
+  </UnstructuredGrid>
+</VTKFile>
+""" % (CUBE_CORNERS, " ".join(map(str, faces)), faceoffset))
+
+
+def case_polyhedra(c):
+    """Polyhedra whose face streams do not fit their ids: VTK walks them with
+    no bound (ptrender segfaulted on each of these), so each is one line;
+    the same cube with a good stream renders in every layout."""
+    for version in ("3.0", "5.1"):
+        good = c.write("poly-%s.vtk" % version, polyhedron_vtk(CUBE_FACES, version))
+        c.render("--input", good, background=(0, 0, 0))
+        # Six faces declared, the first of 400 points.
+        bad = c.write("poly-bad-%s.vtk" % version,
+                      polyhedron_vtk([6, 400] + CUBE_FACES[2:], version))
+        c.expect_error(["--input", bad], "cell 0 is a polyhedron", "face stream")
+    empty = c.write("poly-empty.vtk", polyhedron_vtk([]))  # no ids at all
+    c.expect_error(["--input", empty], "cell 0 is a polyhedron")
+    rising = c.write("poly-offsets.vtk", polyhedron_vtk(CUBE_FACES, "5.1").replace(
+        "\n0 31\n", "\n0 4000\n"))
+    c.expect_error(["--input", rising], "OFFSETS 0 4000", "do not rise")
+    c.render("--input", c.write("poly.vtu", polyhedron_vtu(CUBE_FACES, 31)),
+             background=(0, 0, 0))
+    for name, faces in (("faces", [600000000] + CUBE_FACES[1:]),
+                        ("points", [6, 4000000000] + CUBE_FACES[2:])):
+        bad = c.write("poly-%s.vtu" % name, polyhedron_vtu(faces, 31))
+        c.expect_error(["--input", bad], "cell 0 is a polyhedron", "run past the 31 values")
+    # A polyhedron without faces (face offset -1): its cell is invalid, not read
+    # before the faces array.
+    c.expect_error(["--input", c.write("poly-nofaces.vtu", polyhedron_vtu(CUBE_FACES, -1))],
+                   "Invalid cell 0", status=1)
+
+
 def binary_cube(counts):
     """Two tetrahedra in a binary legacy file; `counts` are the cells' point counts."""
     be = ">"

@@ -23,6 +23,7 @@
 
 #include "vtkPTTetrahedralize.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellSizeFilter.h"
 #include "vtkDataSetAttributes.h"
@@ -650,6 +651,7 @@ void TestInvalidAndEmpty()
   vtkNew<vtkUnstructuredGrid> bad;
   bad->SetPoints(pts);
   const vtkIdType hex[8] = { 0, 1, 3, 2, 4, 5, 7, 99 };
+  const vtkIdType good8[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
   bad->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
   Run r = Tetrahedralize(bad);
   std::printf("invalid hexahedron: %d error(s), %lld output cells\n", r.Errors,
@@ -678,6 +680,32 @@ void TestInvalidAndEmpty()
   r = Tetrahedralize(wrongTet);
   Check(r.Errors == 1 && r.Output->GetNumberOfCells() == 0, "tetrahedron with 5 points: error");
 
+  // Polyhedra whose face streams the grid cannot back: none at all (face
+  // location -1, as a VTK XML file with faceoffsets -1 gives), and a face
+  // count that runs past the faces array. vtkUnstructuredGrid::GetFaceStream
+  // would read before or past the array; each is an invalid cell.
+  const vtkIdType streams[2][4] = { { -1, 0, 0, 0 }, { 0, 6, 400, 0 } };
+  for (const auto& stream : streams)
+  {
+    vtkNew<vtkCellArray> cells;
+    cells->InsertNextCell(8, good8);
+    vtkNew<vtkUnsignedCharArray> types;
+    types->InsertNextValue(VTK_POLYHEDRON);
+    vtkNew<vtkIdTypeArray> locations;
+    locations->InsertNextValue(stream[0]);
+    vtkNew<vtkIdTypeArray> faces;
+    for (int i = 1; i < 4; ++i)
+    {
+      faces->InsertNextValue(stream[i]);
+    }
+    vtkNew<vtkUnstructuredGrid> polyhedron;
+    polyhedron->SetPoints(pts);
+    polyhedron->SetCells(types, cells, locations, faces);
+    r = Tetrahedralize(polyhedron);
+    Check(r.Errors == 1 && r.Output->GetNumberOfCells() == 0,
+      stream[0] < 0 ? "polyhedron without faces: error" : "polyhedron's faces past the array: error");
+  }
+
   // Empty inputs.
   vtkNew<vtkUnstructuredGrid> empty;
   r = Tetrahedralize(empty);
@@ -693,9 +721,8 @@ void TestInvalidAndEmpty()
   // A hidden hexahedron is skipped.
   vtkNew<vtkUnstructuredGrid> hidden;
   hidden->SetPoints(pts);
-  const vtkIdType good[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
-  hidden->InsertNextCell(VTK_HEXAHEDRON, 8, good);
-  hidden->InsertNextCell(VTK_HEXAHEDRON, 8, good);
+  hidden->InsertNextCell(VTK_HEXAHEDRON, 8, good8);
+  hidden->InsertNextCell(VTK_HEXAHEDRON, 8, good8);
   hidden->AllocateCellGhostArray()->SetValue(0, vtkDataSetAttributes::HIDDENCELL);
   r = Tetrahedralize(hidden);
   Check(r.Output->GetNumberOfCells() >= 5 && r.Output->GetNumberOfCells() <= 6 && r.Dropped == 0,
