@@ -16,9 +16,47 @@
 namespace ptrender
 {
 
+namespace
+{
+/**
+ * Control characters and bytes that are not UTF-8 as '?': VTK 9.2's legacy
+ * reader can print a buffer it never filled ("Unsupported data type: " and
+ * whatever the memory held), and a line of ptrender's must stay text.
+ */
+std::string Printable(const std::string& s)
+{
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();)
+  {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3
+      : (c >> 3) == 0x1e                                          ? 4
+                                                                  : 0;
+    bool valid = length > 0 && i + length <= s.size() && (length > 1 || c >= 0x20 || c == '\n' ||
+                                                           c == '\t' || c == '\r');
+    for (std::size_t k = 1; valid && k < length; ++k)
+    {
+      valid = (static_cast<unsigned char>(s[i + k]) >> 6) == 0x2;
+    }
+    if (valid && c != 0x7f)
+    {
+      out.append(s, i, length);
+      i += length;
+    }
+    else
+    {
+      out.push_back('?');
+      ++i;
+    }
+  }
+  return out;
+}
+}
+
 std::string OneLine(const char* text)
 {
-  std::string s = text ? text : "";
+  std::string s = Printable(text ? text : "");
   for (const char* prefix : { "ERROR: In ", "Warning: In ", "Generic Warning: In " })
   {
     if (s.rfind(prefix, 0) == 0)
@@ -102,6 +140,10 @@ void Diagnostics::OnEvent(vtkObject*, unsigned long event, void* clientData, voi
     if (self->FirstError.empty())
     {
       self->FirstError = text;
+    }
+    if (self->Stop)
+    {
+      throw Error(2, text); // Check() gives the caller's message
     }
   }
   else

@@ -25,7 +25,8 @@ class vtkObject;
 namespace ptrender
 {
 
-/// "ERROR: In file.cxx, line 12\nvtkFoo (0x1234): message\n\n" -> "vtkFoo: message"
+/// "ERROR: In file.cxx, line 12\nvtkFoo (0x1234): message\n\n" -> "vtkFoo: message";
+/// bytes that are not text become '?'.
 std::string OneLine(const char* text);
 
 /**
@@ -64,12 +65,39 @@ public:
    */
   void FlushMessages();
 
+  /**
+   * While one lives, the first error ends what reports it: the observer
+   * keeps it (Check() turns it into the Error as before) and throws an
+   * Error at once, so the reader that reported it goes no further. Why:
+   * VTK 9.2's legacy readers go on after some of their own errors and then
+   * crash (a FIELD section that does not parse: ReadFieldData reports it
+   * and returns null, which the reader then deletes; a segfault in
+   * ptrender). ptrender fails on any reader error anyway, so only where it
+   * stops changes; the abandoned reader is destroyed as the Error unwinds.
+   */
+  class StopAtFirstError
+  {
+  public:
+    explicit StopAtFirstError(Diagnostics& diagnostics)
+      : Owner(diagnostics)
+    {
+      this->Owner.Stop = true;
+    }
+    ~StopAtFirstError() { this->Owner.Stop = false; }
+    StopAtFirstError(const StopAtFirstError&) = delete;
+    StopAtFirstError& operator=(const StopAtFirstError&) = delete;
+
+  private:
+    Diagnostics& Owner;
+  };
+
 private:
   static void OnEvent(vtkObject*, unsigned long event, void* clientData, void* callData);
 
   vtkNew<vtkCallbackCommand> Callback;
   std::string FirstError;
   std::vector<std::string> Messages;
+  bool Stop = false; // StopAtFirstError
 };
 
 } // namespace ptrender

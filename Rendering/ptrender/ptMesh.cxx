@@ -40,6 +40,7 @@ Mesh ReadMesh(const Options& opt, Diagnostics& diagnostics, std::ostream& report
   {
     try
     {
+      const Diagnostics::StopAtFirstError stop(diagnostics);
       mesh.Data = ReadDataSet(opt.Input, &Diagnostics::ObserveAlgorithm, &diagnostics);
     }
     catch (const Error&)

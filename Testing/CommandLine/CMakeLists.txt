@@ -64,6 +64,7 @@ set(pt_cli_render_cases
   legacy_cells_overflow
   declared_sizes
   polyhedra
+  legacy_field_errors
   progress_bar
   gl_out_of_memory)
 # Readers on ../shared/data.

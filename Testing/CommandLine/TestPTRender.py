@@ -267,6 +267,32 @@ def case_declared_sizes(c):
     c.render("--input", c.write("cube.vtu", xml), background=(0, 0, 0))
 
 
+def case_legacy_field_errors(c):
+    """Reader errors after which VTK 9.2's legacy readers would crash (a FIELD
+    section that does not parse: ReadFieldData returns null and the reader
+    deletes it): the first reader error ends the read, one line."""
+    header = "# vtk DataFile Version 3.0\nfield\nASCII\nDATASET %s\n"
+    for dataset, body in (("UNSTRUCTURED_GRID", "FIELD f x\n"),
+                          ("STRUCTURED_GRID", "DIMENSIONS 2 2 2\nFIELD f x\n"),
+                          ("POLYDATA", "FIELD f x\n")):
+        mesh = c.write("field-%s.vtk" % dataset, header % dataset + body)
+        c.expect_error(["--input", mesh], "Cannot read field header")
+    # Points that run into a word read as a FIELD keyword ("field0p0").
+    mesh = c.write("points-field.vtk", header % "UNSTRUCTURED_GRID" +
+                   "POINTS 8 float\n0 0 0 1 field0p0 0 1 0\n")
+    c.expect_error(["--input", mesh], "vtkUnstructuredGridReader")
+    # A data type VTK does not know, in an array of a valid FIELD header.
+    mesh = c.write("field-type.vtk", header % "UNSTRUCTURED_GRID" +
+                   "FIELD f 1\narr 1 1 nonsense\n1\n")
+    c.expect_error(["--input", mesh], "Unsupported data type: nonsense")
+    # Field data at the data set's level still reads (ParaView writes its
+    # TimeValue so).
+    timed = TINY_MESH.replace("DATASET UNSTRUCTURED_GRID\n", "DATASET UNSTRUCTURED_GRID\n"
+                              "FIELD FieldData 1\nTimeValue 1 1 double\n2.5\n")
+    check(timed != TINY_MESH, "TINY_MESH lacks its DATASET line")
+    c.render("--input", c.write("timed.vtk", timed), background=(0, 0, 0))
+
+
 # A unit cube as one polyhedron: 6 faces, each a count and its 4 ids.
 CUBE_FACES = [6, 4, 0, 2, 3, 1, 4, 4, 5, 7, 6, 4, 0, 1, 5, 4, 4, 2, 6, 7, 3, 4, 0, 4, 6, 2,
               4, 1, 3, 7, 5]

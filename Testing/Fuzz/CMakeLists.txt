@@ -18,6 +18,7 @@ if (PT_FUZZ)
   set(ptrender_dir "${PROJECT_SOURCE_DIR}/Rendering/ptrender")
   add_executable(ptfuzz ptFuzzReaders.cxx
     "${ptrender_dir}/ptDeclaredSizes.cxx"
+    "${ptrender_dir}/ptDiagnostics.cxx"
     "${ptrender_dir}/ptHelp.cxx"
     "${ptrender_dir}/ptInput.cxx"
     "${ptrender_dir}/ptOptions.cxx"

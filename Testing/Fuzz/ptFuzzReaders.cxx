@@ -19,8 +19,9 @@
  *    bounds);
  *  - any other byte: the rest fed to every target in turn.
  * The rest of the input is the text. ptrender::Error, the one clear line
- * ptrender turns into exit status 2, and VTK errors (silenced here) are
- * what bad input must get; a crash, a sanitizer report, another exception
+ * ptrender turns into exit status 2, and VTK errors (kept as ptrender keeps
+ * them, ptDiagnostics.h, not printed; the first reader error ends the read)
+ * are what bad input must get; a crash, a sanitizer report, another exception
  * or a hang (libFuzzer's -timeout) is a finding. Meshes above 4096 cells
  * or points after reading are not traced (the target is the parsing, not
  * the tracer's speed).
@@ -28,6 +29,7 @@
  * Built with -DPT_FUZZ=ON by clang (Testing/Fuzz/CMakeLists.txt); run
  * `ptfuzz corpus/` (libFuzzer's options: -runs=N, -max_total_time=S).
  */
+#include "ptDiagnostics.h"
 #include "ptInput.h"
 #include "ptOptions.h"
 #include "ptScene.h"
@@ -37,7 +39,8 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkNew.h"
-#include "vtkObject.h"
+#include "vtkLogger.h"
+#include "vtkOutputWindow.h"
 #include "vtkPointData.h"
 #include "vtkPTBuiltInScene.h"
 #include "vtkPTReferenceRenderer.h"
@@ -82,8 +85,6 @@ std::string WriteFile(const std::string& name, const std::string& text)
   out << text;
   return path;
 }
-
-void NoObserver(vtkAlgorithm*, void*) {}
 
 void TransferFunction(const std::string& text)
 {
@@ -147,9 +148,16 @@ void Mesh(const std::string& text, const char* extension)
   const std::string path = WriteFile(std::string("mesh") + extension, text);
   vtkSmartPointer<vtkDataSet> data;
   ptrender::ScalarChoice scalars;
+  // As ptrender reads (ptMesh.cxx): VTK's messages kept, not printed, and
+  // the first reader error ends the read.
+  ptrender::Diagnostics diagnostics;
   try
   {
-    data = ptrender::ReadDataSet(path, &NoObserver, nullptr);
+    {
+      const ptrender::Diagnostics::StopAtFirstError stop(diagnostics);
+      data = ptrender::ReadDataSet(path, &ptrender::Diagnostics::ObserveAlgorithm, &diagnostics);
+    }
+    diagnostics.Check(2, path + ": ");
     scalars = ptrender::ChooseScalars(data, "", path);
   }
   catch (const ptrender::Error&)
@@ -214,7 +222,9 @@ void Mesh(const std::string& text, const char* extension)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   static const bool quiet = [] {
-    vtkObject::GlobalWarningDisplayOff(); // VTK's readers complain on stderr
+    // What ptrender::Diagnostics does, for the targets that run without one.
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    vtkOutputWindow::GetInstance()->SetDisplayMode(vtkOutputWindow::NEVER);
     return true;
   }();
   (void)quiet;
