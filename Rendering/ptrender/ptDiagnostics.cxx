@@ -135,7 +135,12 @@ void Diagnostics::OnEvent(vtkObject*, unsigned long event, void* clientData, voi
   {
     text = "unspecified VTK error";
   }
-  if (event == vtkCommand::ErrorEvent)
+  // VTK 9.2's legacy reader only warns when an ASCII array has fewer values
+  // than it declares, and keeps the array with the rest never written: a
+  // truncated file would render memory's contents. While a reader runs it
+  // is an error.
+  const bool incomplete = self->Stop && text.find("Error reading ascii data") != std::string::npos;
+  if (event == vtkCommand::ErrorEvent || incomplete)
   {
     if (self->FirstError.empty())
     {

@@ -74,6 +74,8 @@ public:
    * and returns null, which the reader then deletes; a segfault in
    * ptrender). ptrender fails on any reader error anyway, so only where it
    * stops changes; the abandoned reader is destroyed as the Error unwinds.
+   * The legacy reader's warning "Error reading ascii data" (an array with
+   * fewer values than declared, the rest never written) is an error here.
    */
   class StopAtFirstError
   {

@@ -277,14 +277,21 @@ def case_legacy_field_errors(c):
                           ("POLYDATA", "FIELD f x\n")):
         mesh = c.write("field-%s.vtk" % dataset, header % dataset + body)
         c.expect_error(["--input", mesh], "Cannot read field header")
-    # Points that run into a word read as a FIELD keyword ("field0p0").
+    # Points that run into a word VTK would go on to read as a FIELD keyword
+    # ("field0p0"): the points' short read ends it.
     mesh = c.write("points-field.vtk", header % "UNSTRUCTURED_GRID" +
                    "POINTS 8 float\n0 0 0 1 field0p0 0 1 0\n")
-    c.expect_error(["--input", mesh], "vtkUnstructuredGridReader")
+    c.expect_error(["--input", mesh], "Error reading ascii data")
     # A data type VTK does not know, in an array of a valid FIELD header.
     mesh = c.write("field-type.vtk", header % "UNSTRUCTURED_GRID" +
                    "FIELD f 1\narr 1 1 nonsense\n1\n")
     c.expect_error(["--input", mesh], "Unsupported data type: nonsense")
+    # Fewer values than declared: VTK only warns and keeps the array with the
+    # rest never written, which would render memory's contents.
+    old = "0 0.2 0.2 0.5 0.2 0.5 0.5 1\n"
+    check(TINY_MESH.endswith(old), "TINY_MESH does not end with its scalars")
+    mesh = c.write("truncated.vtk", TINY_MESH[:-len(old)] + "0 0.2 0.2\n")
+    c.expect_error(["--input", mesh], "Error reading ascii data")
     # Field data at the data set's level still reads (ParaView writes its
     # TimeValue so).
     timed = TINY_MESH.replace("DATASET UNSTRUCTURED_GRID\n", "DATASET UNSTRUCTURED_GRID\n"
