@@ -12,7 +12,12 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <set>
 #include <vector>
+
+#include <sys/stat.h>
+
+#include "vtksys/SystemTools.hxx"
 
 namespace ptrender
 {
@@ -716,16 +721,76 @@ void CheckXMLFaces(const std::string& path, const std::vector<long long>& faces,
     }
   }
 }
-}
 
-void CheckLegacyDeclaredSizes(const std::string& path)
+/**
+ * The files a parallel (.pvtu and the like: a Piece's Source) or composite
+ * (.vtm and the like: a DataSet's file) VTK XML file names, relative to its
+ * folder as VTK resolves them; only regular files (the reader reports the
+ * others).
+ */
+class ReferencedFiles
 {
-  LegacyScan(path).Run();
+public:
+  explicit ReferencedFiles(const std::string& path)
+    : Folder(vtksys::SystemTools::GetFilenamePath(path))
+  {
+  }
+
+  /// Keeps the file a tag names, if the file's type names files so.
+  void Add(const std::string& fileType, const std::string& tagName,
+    const std::map<std::string, std::string>& attributes)
+  {
+    const bool parallel = !fileType.empty() && fileType[0] == 'P';
+    const bool composite = fileType.find("Multi") != std::string::npos ||
+      fileType.find("Partitioned") != std::string::npos;
+    const char* key = parallel && tagName == "Piece" ? "Source"
+      : composite && tagName == "DataSet"            ? "file"
+                                                     : nullptr;
+    const auto it = key ? attributes.find(key) : attributes.end();
+    if (it == attributes.end() || it->second.empty())
+    {
+      return;
+    }
+    const std::string file = vtksys::SystemTools::FileIsFullPath(it->second)
+      ? it->second
+      : vtksys::SystemTools::CollapseFullPath(it->second, this->Folder);
+    struct stat info;
+    if (stat(file.c_str(), &info) == 0 && S_ISREG(info.st_mode))
+    {
+      this->Files.insert(file);
+    }
+  }
+
+  std::set<std::string> Files;
+
+private:
+  std::string Folder;
+};
+
+void CheckXMLFile(const std::string& path, int depth);
+
+/// Each named file checked as ReadDataSet would read it, four levels deep at most.
+void CheckReferencedFiles(const ReferencedFiles& referenced, int depth)
+{
+  for (const std::string& file : referenced.Files)
+  {
+    if (vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(file)) ==
+      ".vtk")
+    {
+      LegacyScan(file).Run();
+    }
+    else if (depth < 4)
+    {
+      CheckXMLFile(file, depth + 1);
+    }
+  }
 }
 
-void CheckXMLDeclaredSizes(const std::string& path)
+void CheckXMLFile(const std::string& path, int depth)
 {
   std::ifstream in(path, std::ios::binary);
+  ReferencedFiles referenced(path);
+  std::string fileType;
   const long long fileBytes = FileBytes(path);
   std::streambuf* buffer = in.rdbuf();
   long long limit = Product(8, fileBytes);
@@ -796,8 +861,13 @@ void CheckXMLDeclaredSizes(const std::string& path)
     const auto attributes = Attributes(nameEnd == std::string::npos ? "" : tag.substr(nameEnd));
     if (name == "AppendedData")
     {
-      return; // raw bytes follow
+      break; // raw bytes follow
     }
+    if (name == "VTKFile" && attributes.count("type"))
+    {
+      fileType = attributes.at("type");
+    }
+    referenced.Add(fileType, name, attributes);
     if (name == "VTKFile" && attributes.count("compressor"))
     {
       limit = Product(1LL << 15, fileBytes);
@@ -868,5 +938,17 @@ void CheckXMLDeclaredSizes(const std::string& path)
       section = name;
     }
   }
+  CheckReferencedFiles(referenced, depth);
+}
+}
+
+void CheckLegacyDeclaredSizes(const std::string& path)
+{
+  LegacyScan(path).Run();
+}
+
+void CheckXMLDeclaredSizes(const std::string& path)
+{
+  CheckXMLFile(path, 0);
 }
 }

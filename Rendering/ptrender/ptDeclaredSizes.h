@@ -50,7 +50,9 @@ void CheckLegacyDeclaredSizes(const std::string& path);
  * allocates connectivity for the last one), and ASCII polyhedra: the walk
  * of the faces array by each polyhedron's face and point counts stays
  * within it. Stops at AppendedData (raw bytes follow); binary inline
- * blocks (their headers, binary faces) are left to the reader.
+ * blocks (their headers, binary faces) are left to the reader. The files a
+ * parallel file's Pieces (Source) or a composite file's DataSets (file)
+ * name are checked too, legacy or XML, four levels deep.
  */
 void CheckXMLDeclaredSizes(const std::string& path);
 }

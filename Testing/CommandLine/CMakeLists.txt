@@ -65,6 +65,7 @@ set(pt_cli_render_cases
   declared_sizes
   polyhedra
   legacy_field_errors
+  referenced_files
   progress_bar
   gl_out_of_memory)
 # Readers on ../shared/data.

@@ -373,6 +373,40 @@ def case_polyhedra(c):
                    "Invalid cell 0", status=1)
 
 
+def case_referenced_files(c):
+    """The pieces a .pvtu names and the data sets a .vtm names are checked as
+    the file itself is: VTK reads them unchecked."""
+    c.write("piece.vtu", TINY_VTU)
+    c.write("piece-bad.vtu", TINY_VTU.replace('NumberOfPoints="8"',
+                                              'NumberOfPoints="100000000000"'))
+    pvtu = """<?xml version="1.0"?>
+<VTKFile type="PUnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">
+  <PUnstructuredGrid GhostLevel="0">
+    <PPointData Scalars="temperature">
+      <PDataArray type="Float32" Name="temperature"/>
+    </PPointData>
+    <PPoints>
+      <PDataArray type="Float32" NumberOfComponents="3"/>
+    </PPoints>
+    <Piece Source="%s"/>
+  </PUnstructuredGrid>
+</VTKFile>
+"""
+    vtm = """<?xml version="1.0"?>
+<VTKFile type="vtkMultiBlockDataSet" version="1.0" byte_order="LittleEndian" header_type="UInt64">
+  <vtkMultiBlockDataSet>
+    <DataSet index="0" file="%s"/>
+  </vtkMultiBlockDataSet>
+</VTKFile>
+"""
+    c.render("--input", c.write("good.pvtu", pvtu % "piece.vtu"), background=(0, 0, 0))
+    c.render("--input", c.write("good.vtm", vtm % "piece.vtu"), background=(0, 0, 0))
+    for name, text in (("bad.pvtu", pvtu % "piece-bad.vtu"), ("bad.vtm", vtm % "piece-bad.vtu"),
+                       ("nested.vtm", vtm % "bad.pvtu")):
+        c.expect_error(["--input", c.write(name, text)], "piece-bad.vtu",
+                       "NumberOfPoints 100000000000", "more than the file")
+
+
 def binary_cube(counts):
     """Two tetrahedra in a binary legacy file; `counts` are the cells' point counts."""
     be = ">"
