@@ -25,20 +25,6 @@ namespace
 {
 constexpr long long Unbounded = std::numeric_limits<long long>::max();
 
-std::string Lower(std::string s)
-{
-  std::transform(
-    s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-std::string Upper(std::string s)
-{
-  std::transform(
-    s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return s;
-}
-
 /// a x b for declared counts, saturated instead of overflowing; -1 if
 /// either is negative.
 long long Product(long long a, long long b)
@@ -149,6 +135,20 @@ private:
 
   [[noreturn]] void Refuse(const std::string& what) { throw Error(2, this->Path + ": " + what); }
 
+  /// A binary section's `bytes` raw bytes, after the rest of its header
+  /// line; false, the stream cleared, if the file ends first.
+  bool RawBytes(std::size_t bytes, std::vector<unsigned char>& raw)
+  {
+    this->In.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    raw.resize(bytes);
+    if (!this->In.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(bytes)))
+    {
+      this->In.clear();
+      return false;
+    }
+    return true;
+  }
+
   bool Keyword(const char* keyword) const
   {
     return this->LowerWord.compare(0, std::strlen(keyword), keyword) == 0;
@@ -199,11 +199,11 @@ void LegacyScan::Run()
   {
     return;
   }
-  this->Binary = ptrender::Lower(word).rfind("binary", 0) == 0;
+  this->Binary = vtksys::SystemTools::LowerCase(word).rfind("binary", 0) == 0;
   bool afterScalars = false;
   while (this->Word(word))
   {
-    this->LowerWord = ptrender::Lower(word);
+    this->LowerWord = vtksys::SystemTools::LowerCase(word);
     long long n = 0, m = 0, k = 0;
     std::string name, type;
     const bool scalars = this->Keyword("scalars");
@@ -231,8 +231,8 @@ void LegacyScan::Run()
     {
       if (this->Integer(n))
       {
-        this->Count(Upper(this->LowerWord.substr(0, this->Keyword("cell_data") ? 9 : 10)) + " " +
-            std::to_string(n), n);
+        const std::string keyword = this->LowerWord.substr(0, this->Keyword("cell_data") ? 9 : 10);
+        this->Count(vtksys::SystemTools::UpperCase(keyword) + " " + std::to_string(n), n);
         this->Attributes = n;
       }
     }
@@ -244,7 +244,7 @@ void LegacyScan::Run()
         const bool hasComponents = this->Integer(n);
         this->Count("SCALARS " + name + " with " + std::to_string(hasComponents ? n : 1) +
             " components", Product(this->Attributes, hasComponents ? n : 1),
-          ptrender::Lower(type) == "bit");
+          vtksys::SystemTools::LowerCase(type) == "bit");
       }
     }
     else if (this->Keyword("color_scalars"))
@@ -257,7 +257,7 @@ void LegacyScan::Run()
     else if (this->Keyword("vectors") || this->Keyword("normals") || this->Keyword("tensors"))
     {
       this->Word(name);
-      this->Count(Upper(this->LowerWord.substr(0, 7)) + " " + name,
+      this->Count(vtksys::SystemTools::UpperCase(this->LowerWord.substr(0, 7)) + " " + name,
         Product(this->Attributes, this->Keyword("tensors") ? 9 : 3));
     }
     else if (this->Keyword("texture_coordinates"))
@@ -289,7 +289,8 @@ void LegacyScan::Run()
     {
       if (this->Integer(n))
       {
-        this->Count(Upper(this->LowerWord.substr(0, 13)) + " " + std::to_string(n), n);
+        const std::string keyword = vtksys::SystemTools::UpperCase(this->LowerWord.substr(0, 13));
+        this->Count(keyword + " " + std::to_string(n), n);
       }
     }
     else if (this->Keyword("dimensions"))
@@ -333,7 +334,7 @@ void LegacyScan::FieldArrayHeader(const std::string& name)
   std::string type;
   if (this->Integer(components) && this->Integer(tuples) && this->Word(type))
   {
-    type = ptrender::Lower(type);
+    type = vtksys::SystemTools::LowerCase(type);
     if (std::any_of(std::begin(types), std::end(types), [&](const char* t) { return type == t; }))
     {
       this->Count("array " + name + " of " + std::to_string(components) + " x " +
@@ -363,7 +364,8 @@ void LegacyScan::CellSection(const char* keyword)
     this->In.seekg(afterWord);
     return;
   }
-  const std::string what = Upper(keyword) + " " + std::to_string(n) + " " + std::to_string(size);
+  const std::string what =
+    vtksys::SystemTools::UpperCase(keyword) + " " + std::to_string(n) + " " + std::to_string(size);
   if (n < 0 || size < 0)
   {
     this->Refuse("malformed cell section header '" + what + "'");
@@ -389,11 +391,9 @@ void LegacyScan::CellSection(const char* keyword)
   };
   if (this->Binary)
   {
-    this->In.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-    std::vector<unsigned char> bytes(static_cast<std::size_t>(size) * 4);
-    if (!this->In.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
+    std::vector<unsigned char> bytes;
+    if (!this->RawBytes(static_cast<std::size_t>(size) * 4, bytes))
     {
-      this->In.clear();
       this->In.seekg(0, std::ios::end);
       return; // a short file: the reader says so
     }
@@ -481,11 +481,11 @@ void LegacyScan::Version5Cells(long long n, long long size)
 {
   const auto readArray = [&](const char* name, long long count, std::vector<long long>& values) {
     std::string word, type;
-    if (!this->Word(word) || ptrender::Lower(word) != name || !this->Word(type))
+    if (!this->Word(word) || vtksys::SystemTools::LowerCase(word) != name || !this->Word(type))
     {
       return false;
     }
-    type = ptrender::Lower(type);
+    type = vtksys::SystemTools::LowerCase(type);
     values.resize(static_cast<std::size_t>(count));
     if (!this->Binary)
     {
@@ -503,9 +503,8 @@ void LegacyScan::Version5Cells(long long n, long long size)
     {
       return false;
     }
-    this->In.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-    std::vector<unsigned char> raw(static_cast<std::size_t>(count) * bytes);
-    if (!this->In.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
+    std::vector<unsigned char> raw;
+    if (!this->RawBytes(static_cast<std::size_t>(count) * bytes, raw))
     {
       return false;
     }
@@ -544,11 +543,8 @@ void LegacyScan::CellTypes(long long n)
   std::vector<unsigned char> raw;
   if (this->Binary)
   {
-    this->In.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-    raw.resize(static_cast<std::size_t>(n) * 4);
-    if (!this->In.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
+    if (!this->RawBytes(static_cast<std::size_t>(n) * 4, raw))
     {
-      this->In.clear();
       return; // a short file: the reader says so
     }
   }

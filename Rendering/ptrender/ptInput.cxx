@@ -26,7 +26,6 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
-#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -39,13 +38,6 @@ namespace
 [[noreturn]] void Fail(const std::string& path, const std::string& what)
 {
   throw Error(2, path + ": " + what);
-}
-
-std::string Lower(std::string s)
-{
-  std::transform(
-    s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
 }
 
 bool OneOf(const std::string& ext, std::initializer_list<const char*> list)
@@ -162,7 +154,8 @@ vtkSmartPointer<vtkDataSet> ReadDataSet(
     Fail(path, vtksys::SystemTools::FileIsDirectory(path) ? "is a directory, not a data file"
                                                            : "no such file");
   }
-  const std::string ext = Lower(vtksys::SystemTools::GetFilenameLastExtension(path));
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(path));
 
   vtkSmartPointer<vtkDataObject> output;
   if (OneOf(ext, { ".vtu", ".vti", ".vts", ".vtr", ".vtp", ".vtm", ".vtpd", ".vtpc", ".pvtu",
