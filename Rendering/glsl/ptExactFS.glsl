@@ -12,8 +12,9 @@
 // opacity are linear in the scalar, the optical depth D(x) has a closed
 // form for both opacity models, and the emission integral reduces by parts to
 //   E = c0 - c1 exp(-D(h)) + (c1 - c0)/h * integral_0^h exp(-D(x)) dx,
-// whose smooth integrand is integrated by Gauss-Legendre quadrature on
-// sub-intervals of optical depth at most 1.
+// whose smooth integrand is integrated by two-point Gauss-Legendre
+// quadrature on parts of the pieces whose extinction times length is at
+// most 1/2.
 //
 // llvmpipe runs both sides of every branch for every fragment (masked), an
 // untaken one too, so choices known per draw are made at compile time
@@ -67,67 +68,45 @@ float Extinction(float a)
 #endif
 }
 
-// Optical depth from 0 to x on a piece of length h with opacity a0 -> a1.
-float OpticalDepth(float x, float h, float a0, float a1, float tau0, float tau1)
+// Optical depth from the start of a piece of length h, opacity a0 -> a1, to
+// the fraction u of it (no division by h: an empty piece is no special case).
+float OpticalDepth(float u, float h, float a0, float a1, float tau0, float tau1)
 {
-  float t = x / h;
 #ifdef PT_LINEAR_TAU
   // tau linear in x.
-  return x * (tau0 + 0.5 * t * (tau1 - tau0));
+  return u * h * (tau0 + 0.5 * u * (tau1 - tau0));
 #else
-  // tau = -ln(u)/d with u = 1 - a linear in x, u0 = 1 - a0:
-  // D(x) = (x/d) (-ln u0 - mean of ln(u/u0) over [0, x]), in a form that
+  // tau = -ln(w)/d with w = 1 - a linear in x, w0 = 1 - a0:
+  // D(x) = (x/d) (-ln w0 - mean of ln(w/w0) over [0, x]), in a form that
   // keeps its digits for small opacities and small changes of opacity.
-  return x * (tau0 - MeanLog1p(-(a1 - a0) * t / (1.0 - a0)) / unitDistance);
+  return u * h * (tau0 - MeanLog1p(-(a1 - a0) * u / (1.0 - a0)) / unitDistance);
 #endif
 }
 
-// Front-to-back composite of one piece: colour c0 -> c1, opacity a0 -> a1
-// over length h. Updates premultiplied colour C and transmittance T.
-void IntegratePiece(float h, vec3 c0, vec3 c1, float a0, float a1, inout vec3 C, inout float T)
+// Front-to-back composite of one piece: colour c0 -> c1, opacity a0 -> a1,
+// extinction tau0 -> tau1 over length h, whose largest extinction times h
+// is at most 1/2 (the walk in main splits thicker pieces). Updates
+// premultiplied colour C and transmittance T.
+//
+// integral_0^h exp(-D(x)) dx / h by two-point Gauss-Legendre quadrature:
+// its error is h^5 / 4320 max |f''''| for f = exp(-D), where f'''' / f is
+// D'^4 (D' = tau) plus terms in D''. With tau h <= 1/2 the relative error
+// is 1.5e-5 where tau is constant and at most 2.2e-4 where it rises from 0
+// across the part (the worst of linear tau, computed), so the pixel is off
+// by 0.06/255 at most (the accuracy tests measure 0.012/255 at most).
+// No branch and no loop: llvmpipe runs both sides of a branch for every
+// fragment, and a 2-point path beside a 4-point loop for thick pieces cost
+// every piece both.
+void IntegratePiece(float h, vec3 c0, vec3 c1, float a0, float a1, float tau0, float tau1,
+  inout vec3 C, inout float T)
 {
-  if (h <= 0.0 || (a0 <= 0.0 && a1 <= 0.0))
-  {
-    return; // a transparent piece changes nothing
-  }
-  float tau0 = Extinction(a0);
-  float tau1 = Extinction(a1);
-  float Dh = OpticalDepth(h, h, a0, a1, tau0, tau1);
-  if (Dh <= 0.0)
-  {
-    return;
-  }
-  float Th = exp(-Dh);
-  // integral_0^h exp(-D(x)) dx by Gauss-Legendre quadrature: 2 points when
-  // the piece's optical depth is below 1/4 (relative error about
-  // Dh^4 / 4320 < 1e-6), else 4 points on each of n sub-intervals of optical
-  // depth <= 1 (relative error below 1e-6).
-  float I = 0.0;
-  if (Dh < 0.25)
-  {
-    const float g2 = 0.5773502692;
-    I = 0.5 * h *
-      (exp(-OpticalDepth(0.5 * h * (1.0 - g2), h, a0, a1, tau0, tau1)) +
-        exp(-OpticalDepth(0.5 * h * (1.0 + g2), h, a0, a1, tau0, tau1)));
-  }
-  else
-  {
-    int n = int(clamp(ceil(Dh), 1.0, 64.0));
-    const float gx[4] = float[4](-0.8611363116, -0.3399810436, 0.3399810436, 0.8611363116);
-    const float gw[4] = float[4](0.3478548451, 0.6521451549, 0.6521451549, 0.3478548451);
-    float step = h / float(n);
-    for (int k = 0; k < n; ++k)
-    {
-      float mid = (float(k) + 0.5) * step;
-      for (int q = 0; q < 4; ++q)
-      {
-        float x = mid + 0.5 * step * gx[q];
-        I += gw[q] * exp(-OpticalDepth(x, h, a0, a1, tau0, tau1));
-      }
-    }
-    I *= 0.5 * step;
-  }
-  vec3 E = c0 - c1 * Th + (c1 - c0) * (I / h);
+  const float g2 = 0.5773502692;
+  float Th = exp(-OpticalDepth(1.0, h, a0, a1, tau0, tau1));
+  float meanT = 0.5 *
+    (exp(-OpticalDepth(0.5 * (1.0 - g2), h, a0, a1, tau0, tau1)) +
+      exp(-OpticalDepth(0.5 * (1.0 + g2), h, a0, a1, tau0, tau1)));
+  // A transparent or empty piece: Th = meanT = 1, E = 0.
+  vec3 E = c0 - c1 * Th + (c1 - c0) * meanT;
   C += T * E;
   T *= Th;
 }
@@ -189,7 +168,6 @@ void main()
   for (int piece = 0; piece <= PT_ISOSURFACES && IsoNext(iso, T, sFront, sBack, length); ++piece)
   {
 #endif
-  float sA = sFront;
   int interval = Interval(sFront);
   vec4 vA = EvaluateIn(interval, sFront);
   bool increasing = sBack > sFront;
@@ -201,6 +179,8 @@ void main()
     next -= 1;
   }
   float ds = sBack - sFront;
+  float xA = 0.0; // where the piece being integrated starts along the segment
+  float tauA = Extinction(vA.a);
   for (int guard = 0; guard < 8192; ++guard)
   {
     float sB = sBack;
@@ -216,15 +196,36 @@ void main()
     }
     // Between control points next - 1 and next (increasing), or next and next + 1.
     vec4 vB = EvaluateIn(increasing ? next - 1 : next, sB);
-    float h = (abs(ds) > 0.0) ? length * abs((sB - sA) / ds) : length;
-    IntegratePiece(h, vA.rgb, vB.rgb, vA.a, vB.a, C, T);
-    if (!atNode || T < 1e-7)
+    float xB = (abs(ds) > 0.0) ? length * clamp((sB - sFront) / ds, 0.0, 1.0) : length;
+    float h = max(xB - xA, 0.0);
+    float tauB = Extinction(vB.a);
+    // The longest first part, a fraction u of the piece, whose largest
+    // extinction times its length is at most 1/2 (IntegratePiece's bound):
+    // tau lies below its chord from tauA to tauB (linear in x, or convex in
+    // x for the exponential model), so with tA = tauA h and the chord's rise
+    // r = max(tauB - tauA, 0) h, u needs (tA + r u) u <= 1/2, and u is
+    // 1 / (tA + sqrt(tA^2 + 2r)), written so that no square overflows (a
+    // unit distance of 1e-30 makes tau 1e30). A thicker piece is integrated
+    // a part at a time, the rest on the next turn: colour and opacity are
+    // linear in x across it.
+    float tA = min(tauA * h, 1e30);
+    float r = min(max(tauB - tauA, 0.0) * h, 1e30);
+    float root = (tA >= 1.0) ? tA * (1.0 + sqrt(1.0 + 2.0 * (r / tA) / tA))
+                             : tA + sqrt(tA * tA + 2.0 * r);
+    bool split = root > 1.0;
+    float u = 1.0 / max(root, 1.0);
+    vec4 vEnd = split ? mix(vA, vB, u) : vB;
+    float tauEnd = split ? Extinction(vEnd.a) : tauB;
+    float hPart = u * h;
+    IntegratePiece(hPart, vA.rgb, vEnd.rgb, vA.a, vEnd.a, tauA, tauEnd, C, T);
+    if ((!atNode && !split) || T < 1e-7)
     {
       break;
     }
-    sA = sB;
-    vA = vB;
-    next += increasing ? 1 : -1;
+    xA += hPart;
+    vA = vEnd;
+    tauA = tauEnd;
+    next += split ? 0 : (increasing ? 1 : -1);
   }
 #ifdef PT_ISOSURFACES
     IsoComposite(iso, C, T);
