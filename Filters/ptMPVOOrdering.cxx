@@ -166,6 +166,14 @@ void MPVOOrdering::Compute(const double* points, const vtkIdType* tets,
   const TetFaceAdjacency& adjacency, const double eye[4], QueuePolicy policy,
   double edgeOnTolerance)
 {
+  this->Prepare(points, tets, adjacency, eye, policy, edgeOnTolerance);
+  this->Traverse();
+}
+
+void MPVOOrdering::Prepare(const double* points, const vtkIdType* tets,
+  const TetFaceAdjacency& adjacency, const double eye[4], QueuePolicy policy,
+  double edgeOnTolerance)
+{
   this->Policy = policy;
   this->Points = points;
   this->Tets = tets;
@@ -356,11 +364,26 @@ void MPVOOrdering::Compute(const double* points, const vtkIdType* tets,
   std::make_heap(this->Heap.begin(), this->Heap.end(), [](const HeapEntry& a, const HeapEntry& b) {
     return HeapLess(a.Key, a.Id, b.Key, b.Id);
   });
+}
 
-  // 4. Kahn. Order[head, Tail) is the first-in first-out queue.
+void MPVOOrdering::Traverse(const std::function<void(vtkIdType)>& placed)
+{
+  const vtkIdType numCells = static_cast<vtkIdType>(this->Order.size());
+#if defined(__GNUC__) || defined(__clang__)
+  const vtkIdType* twins = this->Adjacency ? this->Adjacency->Twin.data() : nullptr;
+  const unsigned char* front = this->Front.data();
+#endif
+  // 4. Kahn. Order[head, Tail) is the first-in first-out queue; Order[0,
+  // Tail) is final.
   vtkIdType head = 0;
+  vtkIdType told = 0;
   while (head < numCells)
   {
+    if (placed && this->Tail - told >= PlacedInterval)
+    {
+      told = this->Tail;
+      placed(told);
+    }
     if (head < this->Tail)
     {
 #if defined(__GNUC__) || defined(__clang__)
@@ -411,6 +434,10 @@ void MPVOOrdering::Compute(const double* points, const vtkIdType* tets,
     {
       this->ForceOne(); // never expected; guarantees progress
     }
+  }
+  if (placed)
+  {
+    placed(numCells);
   }
 }
 

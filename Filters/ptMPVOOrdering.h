@@ -79,6 +79,7 @@
 #include "vtkType.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace pt
@@ -104,10 +105,29 @@ enum class QueuePolicy
 class VTKPTFILTERS_EXPORT MPVOOrdering
 {
 public:
-  /// Computes the back-to-front order of all cells of the adjacency.
+  /// Computes the back-to-front order of all cells of the adjacency:
+  /// Prepare, then Traverse.
   void Compute(const double* points, const vtkIdType* tets, const TetFaceAdjacency& adjacency,
     const double eye[4], QueuePolicy policy = QueuePolicy::FarthestSources,
     double edgeOnTolerance = 1e-12);
+
+  /**
+   * Compute in two halves, for a caller that draws the order while it is
+   * made. Prepare evaluates the faces and counts each cell's neighbours
+   * behind it (in parallel), finds the sources, and sizes every buffer, so
+   * that GetOrder().data() stays where it is. Traverse is the serial Kahn
+   * pass (with the queue policy and the cycles), which only appends to the
+   * order: it calls placed(n) each time PlacedInterval more cells are
+   * appended, and once at the end with every cell, n being the number of
+   * final entries at the front of the order. Traverse touches nothing but
+   * this object, and calls no VTK, so it may run on a thread of its own
+   * while another reads those entries.
+   */
+  void Prepare(const double* points, const vtkIdType* tets, const TetFaceAdjacency& adjacency,
+    const double eye[4], QueuePolicy policy = QueuePolicy::FarthestSources,
+    double edgeOnTolerance = 1e-12);
+  void Traverse(const std::function<void(vtkIdType)>& placed = nullptr);
+  static constexpr vtkIdType PlacedInterval = 16384;
 
   /// The order of the last Compute (back to front unless Reverse was called).
   const std::vector<vtkIdType>& GetOrder() const { return this->Order; }

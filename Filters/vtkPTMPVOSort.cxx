@@ -19,8 +19,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <new>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 struct vtkPTMPVOSort::vtkInternals
@@ -44,6 +48,17 @@ struct vtkPTMPVOSort::vtkInternals
   int LastPolicy = -1;
   double LastTolerance = 0;
   int OrderDirection = vtkVisibilitySort::BACK_TO_FRONT;
+
+  // BeginTraversal's Kahn pass: its thread, and the number of cells it has
+  // placed so far, under Mutex (Placed notifies).
+  std::thread Pass;
+  std::mutex Mutex;
+  std::condition_variable Placed;
+  vtkIdType PlacedCells = 0;
+  bool Pending = false; // a pass begun and not yet finished
+  bool PassFailed = false;
+  std::chrono::steady_clock::time_point Start;
+  double PassTime = 0; // Prepare and the pass, seconds
 };
 
 namespace
@@ -95,7 +110,10 @@ vtkPTMPVOSort::vtkPTMPVOSort()
 {
 }
 
-vtkPTMPVOSort::~vtkPTMPVOSort() = default;
+vtkPTMPVOSort::~vtkPTMPVOSort()
+{
+  this->FinishTraversal();
+}
 
 bool vtkPTMPVOSort::BuildAdjacency()
 {
@@ -164,7 +182,26 @@ bool vtkPTMPVOSort::BuildAdjacency()
 
 void vtkPTMPVOSort::InitTraversal()
 {
+  this->StartTraversal(false);
+  this->FinishTraversal();
+}
+
+void vtkPTMPVOSort::BeginTraversal()
+{
+  if (this->Direction == vtkVisibilitySort::BACK_TO_FRONT)
+  {
+    this->StartTraversal(true);
+  }
+  else
+  {
+    this->InitTraversal(); // the reverse of a finished order
+  }
+}
+
+void vtkPTMPVOSort::StartTraversal(bool onThread)
+{
   vtkInternals& impl = *this->Internals;
+  this->FinishTraversal();
   this->NextCell = 0;
   this->LastOrderReused = false;
   if (!this->Input || !this->Camera)
@@ -210,28 +247,95 @@ void vtkPTMPVOSort::InitTraversal()
     return;
   }
 
-  const auto start = std::chrono::steady_clock::now();
+  impl.Start = std::chrono::steady_clock::now();
+  impl.HaveOrder = false; // Prepare overwrites the order
   int policy = this->QueueOrder;
   if (policy == AUTOMATIC)
   {
     policy = impl.Adjacency.IsConvex() ? FARTHEST_SOURCES_FIRST : FARTHEST_READY_FIRST;
   }
   this->LastQueueOrder = policy;
-  impl.Ordering.Compute(impl.Points.data(), impl.Tets.data(), impl.Adjacency, eye,
+  impl.Ordering.Prepare(impl.Points.data(), impl.Tets.data(), impl.Adjacency, eye,
     policy == SOURCES_IN_ID_ORDER   ? pt::QueuePolicy::SourcesInIdOrder
       : policy == FARTHEST_READY_FIRST ? pt::QueuePolicy::FarthestReady
                                        : pt::QueuePolicy::FarthestSources,
     this->EdgeOnTolerance);
+  std::copy(eye, eye + 4, impl.LastEye);
+  impl.LastPolicy = this->QueueOrder;
+  impl.LastTolerance = this->EdgeOnTolerance;
+  impl.Pending = true;
+  impl.PlacedCells = 0;
+  impl.PassFailed = false;
+  auto pass = [&impl]() {
+    try
+    {
+      impl.Ordering.Traverse([&impl](vtkIdType placed) {
+        {
+          std::lock_guard<std::mutex> lock(impl.Mutex);
+          impl.PlacedCells = placed;
+        }
+        impl.Placed.notify_all();
+      });
+    }
+    catch (const std::bad_alloc&)
+    {
+      // What was placed stays; waiters are let go, FinishTraversal reports it.
+      {
+        std::lock_guard<std::mutex> lock(impl.Mutex);
+        impl.PassFailed = true;
+        impl.PlacedCells = static_cast<vtkIdType>(impl.Ordering.GetOrder().size());
+      }
+      impl.Placed.notify_all();
+    }
+    impl.PassTime = Seconds(impl.Start);
+  };
+  if (onThread)
+  {
+    impl.Pass = std::thread(pass);
+  }
+  else
+  {
+    pass();
+  }
+}
+
+void vtkPTMPVOSort::WaitForCells(vtkIdType count)
+{
+  vtkInternals& impl = *this->Internals;
+  std::unique_lock<std::mutex> lock(impl.Mutex);
+  impl.Placed.wait(lock, [&] { return !impl.Pending || impl.PlacedCells >= count; });
+}
+
+void vtkPTMPVOSort::FinishTraversal()
+{
+  vtkInternals& impl = *this->Internals;
+  if (impl.Pass.joinable())
+  {
+    impl.Pass.join();
+  }
+  if (!impl.Pending)
+  {
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(impl.Mutex);
+    impl.Pending = false;
+  }
+  impl.Placed.notify_all();
+  this->LastTraversalTime = impl.PassTime;
+  if (impl.PassFailed)
+  {
+    vtkErrorMacro("Out of memory while ordering " << impl.NumberOfCells << " cells.");
+    impl.HaveOrder = false;
+    impl.Ordering = pt::MPVOOrdering();
+    return;
+  }
   impl.OrderDirection = vtkVisibilitySort::BACK_TO_FRONT;
   if (this->Direction == vtkVisibilitySort::FRONT_TO_BACK)
   {
     impl.Ordering.Reverse();
     impl.OrderDirection = vtkVisibilitySort::FRONT_TO_BACK;
   }
-  this->LastTraversalTime = Seconds(start);
-  std::copy(eye, eye + 4, impl.LastEye);
-  impl.LastPolicy = this->QueueOrder;
-  impl.LastTolerance = this->EdgeOnTolerance;
   impl.HaveOrder = true;
 
   const pt::MPVOStatistics& stats = impl.Ordering.GetStatistics();
@@ -249,6 +353,7 @@ void vtkPTMPVOSort::InitTraversal()
 
 vtkIdTypeArray* vtkPTMPVOSort::GetNextCells()
 {
+  this->FinishTraversal();
   const vtkIdType total = this->GetOrderSize();
   if (this->NextCell >= total)
   {
@@ -263,14 +368,15 @@ vtkIdTypeArray* vtkPTMPVOSort::GetNextCells()
 
 const vtkIdType* vtkPTMPVOSort::GetOrder() const
 {
-  return this->Internals->HaveOrder ? this->Internals->Ordering.GetOrder().data() : nullptr;
+  const vtkInternals& impl = *this->Internals;
+  return (impl.HaveOrder || impl.Pending) ? impl.Ordering.GetOrder().data() : nullptr;
 }
 
 vtkIdType vtkPTMPVOSort::GetOrderSize() const
 {
-  return this->Internals->HaveOrder
-    ? static_cast<vtkIdType>(this->Internals->Ordering.GetOrder().size())
-    : 0;
+  const vtkInternals& impl = *this->Internals;
+  return (impl.HaveOrder || impl.Pending) ? static_cast<vtkIdType>(impl.Ordering.GetOrder().size())
+                                          : 0;
 }
 
 vtkIdType vtkPTMPVOSort::GetNumberOfCellsInCycles() const

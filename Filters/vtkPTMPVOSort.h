@@ -68,7 +68,7 @@
  * Every traversal returns every cell exactly once.
  *
  * Speed: per traversal two passes over the cells (vtkSMPTools) and a serial
- * Kahn pass; no allocation proportional to the mesh once the buffers are
+ * Kahn pass (BeginTraversal runs it beside the caller's work); no allocation proportional to the mesh once the buffers are
  * sized (measured on 2 busy cores: about 50-60 ms per million tetrahedra on
  * a convex grid, 130-200 ms with FARTHEST_READY_FIRST; the adjacency build
  * about 0.35 s per million; about 90-110 bytes held per tetrahedron). An unchanged eye (in data coordinates), input and settings reuse
@@ -98,6 +98,26 @@ public:
 
   void InitTraversal() override;
   vtkIdTypeArray* GetNextCells() override;
+
+  ///@{
+  /**
+   * InitTraversal in two halves, for a mapper that draws the order while
+   * it is made: the Kahn pass is serial, and on two cores it would leave
+   * one idle while the frame waits. BeginTraversal does all that
+   * InitTraversal does but that pass, which it starts on a thread of its
+   * own (only BACK_TO_FRONT, the order the pass makes; with FRONT_TO_BACK
+   * it is InitTraversal). GetOrder() is then valid at once, but only its
+   * first WaitForCells(n) entries are final: WaitForCells returns once the
+   * first n cells are placed. FinishTraversal waits for the pass and does
+   * what InitTraversal does after it (the cycle warning, the statistics,
+   * LastTraversalTime). Until FinishTraversal the traversal's statistics
+   * and GetNextCells are not to be read; InitTraversal, BeginTraversal, a
+   * new input and the destructor finish a running pass first.
+   */
+  void BeginTraversal();
+  void WaitForCells(vtkIdType count);
+  void FinishTraversal();
+  ///@}
 
   /**
    * The whole order of the last traversal (cell ids, in the requested
@@ -186,6 +206,10 @@ protected:
 
   /// Builds the adjacency of the current Input; false if it is refused.
   bool BuildAdjacency();
+  /// InitTraversal up to the Kahn pass, then the pass, on a thread of its
+  /// own when onThread (BeginTraversal) or at once (InitTraversal); either
+  /// way FinishTraversal ends it.
+  void StartTraversal(bool onThread);
 
   int QueueOrder = AUTOMATIC;
   int LastQueueOrder = AUTOMATIC;

@@ -16,7 +16,8 @@ namespace pt
 // the buffers with the primitives of slots [first, last) and says whether
 // there is anything to draw; DrawBatch draws them, and the driver is let
 // start on them while the next batch is made. Making counts to
-// frame.BatchTime (the decompose stage).
+// frame.BatchTime (the decompose stage); a batch whose slots the sort has
+// not placed yet waits for them (frame.WaitForOrder).
 bool CellPass::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, FrameState& frame,
   vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner,
   const std::function<bool(vtkShaderProgram*, double)>& goOn)
@@ -32,6 +33,13 @@ bool CellPass::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, FrameS
   for (vtkIdType first = 0; first < numCells; first += CellsPerBatch)
   {
     const vtkIdType last = std::min(numCells, first + CellsPerBatch);
+    if (frame.WaitForOrder)
+    {
+      timer->StartTimer();
+      frame.WaitForOrder(last);
+      timer->StopTimer();
+      frame.SortWaitTime += timer->GetElapsedTime();
+    }
     timer->StartTimer();
     const bool any = this->MakeBatch(mesh, frame, first, last);
     timer->StopTimer();

@@ -19,6 +19,8 @@
 
 #include "vtkType.h" // For vtkIdType
 
+#include <functional>
+
 class vtkCamera;
 class vtkRenderer;
 
@@ -67,6 +69,12 @@ struct FrameState
 
   /// The visibility order: back to front, NumberOfCells slots.
   const vtkIdType* Order = nullptr;
+  /// While the sort still places cells (vtkPTMPVOSort::BeginTraversal):
+  /// returns once the first n slots of Order are final. Empty when Order is
+  /// complete. CellPass::Draw calls it before each batch; the time it waits
+  /// counts to the sort stage (SortWaitTime).
+  std::function<void(vtkIdType n)> WaitForOrder;
+  double SortWaitTime = 0;
   vtkIdType NumberOfCells = 0;
   /// Every fragment goes to the A-buffer, no cell order needed (the sort's
   /// order is then only the fallback's).

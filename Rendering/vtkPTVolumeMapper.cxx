@@ -520,6 +520,7 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   stage->StartTimer();
   if (!this->SortCells(ren, vol, frame))
   {
+    this->FinishSort(frame);
     return;
   }
   frame.OrderIndependent = this->LastOrderingUsed == ORDERING_ORDER_INDEPENDENT;
@@ -538,9 +539,11 @@ void vtkPTVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   stage->StartTimer();
   const bool drawn = this->DrawVolume(ren, pass, frame);
   this->LastRenderFailed = !drawn;
+  this->FinishSort(frame);
   stage->StopTimer();
+  this->LastSortTime += frame.SortWaitTime;
   this->LastDecomposeTime += frame.BatchTime;
-  this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime;
+  this->LastDrawTime = stage->GetElapsedTime() - frame.BatchTime - frame.SortWaitTime;
 
   this->SetCellCounts(frame.Counts);
 
@@ -878,6 +881,19 @@ vtkPTMPVOSort* vtkPTVolumeMapper::GetMPVOSort()
 }
 
 //------------------------------------------------------------------------------
+// The end of a sort that SortCells left running (frame.WaitForOrder): the
+// Kahn pass finished, its cycles counted.
+void vtkPTVolumeMapper::FinishSort(pt::FrameState& frame)
+{
+  if (frame.WaitForOrder)
+  {
+    this->Impl->MPVOSort->FinishTraversal();
+    this->LastNumberOfCellsInCycles = this->Impl->MPVOSort->GetNumberOfCellsInCycles();
+    frame.WaitForOrder = nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
 // The visibility order, into frame.Order, and the ordering that draws the
 // frame (LastOrderingUsed; frame.OrderIndependent for the A-buffer).
 bool vtkPTVolumeMapper::SortCells(vtkRenderer* ren, vtkVolume* vol, pt::FrameState& frame)
@@ -908,9 +924,25 @@ bool vtkPTVolumeMapper::SortCells(vtkRenderer* ren, vtkVolume* vol, pt::FrameSta
   }
   if (auto* mpvo = vtkPTMPVOSort::SafeDownCast(sort))
   {
-    mpvo->InitTraversal();
+    // The serial Kahn pass goes on while the first batches are drawn
+    // (frame.WaitForOrder; FinishSort ends it) wherever the ordering that
+    // draws does not hang on the cycles it finds: MPVO asked for, or
+    // automatic ordering on a non-convex mesh (verified MPVO(NC), or the
+    // A-buffer). On a convex mesh automatic needs them now.
+    mpvo->BeginTraversal();
+    const bool pipelined = sort == impl.MPVOSort.GetPointer() &&
+      (this->Ordering == ORDERING_MPVO ||
+        (this->Ordering == ORDERING_AUTOMATIC && !mpvo->GetMeshIsConvex()));
+    if (pipelined)
+    {
+      frame.WaitForOrder = [mpvo](vtkIdType n) { mpvo->WaitForCells(n); };
+    }
+    else
+    {
+      mpvo->FinishTraversal();
+      this->LastNumberOfCellsInCycles = mpvo->GetNumberOfCellsInCycles();
+    }
     frame.Order = mpvo->GetOrder();
-    this->LastNumberOfCellsInCycles = mpvo->GetNumberOfCellsInCycles();
     this->LastOrderingUsed = ORDERING_MPVO;
     if (this->Ordering == ORDERING_ORDER_INDEPENDENT ||
       (this->Ordering == ORDERING_AUTOMATIC && !this->VisibilitySort &&
@@ -1105,6 +1137,15 @@ bool vtkPTVolumeMapper::DrawCells(
     }
     if (!this->LastFrontToBack)
     {
+      if (frame.WaitForOrder)
+      {
+        // Reversed whole: the rest of the sort's pass is waited for here.
+        vtkNew<vtkTimerLog> wait;
+        wait->StartTimer();
+        frame.WaitForOrder(frame.NumberOfCells);
+        wait->StopTimer();
+        frame.SortWaitTime += wait->GetElapsedTime();
+      }
       impl.FrontToBackOrder.assign(std::make_reverse_iterator(frame.Order + frame.NumberOfCells),
         std::make_reverse_iterator(frame.Order));
       frame.Order = impl.FrontToBackOrder.data();

@@ -519,7 +519,14 @@ public:
   vtkImageData* GetLastVolumeImage();
 
   ///@{
-  /// Wall-clock seconds of the stages of the last Render.
+  /**
+   * Wall-clock seconds of the stages of the last Render. Where the MPVO
+   * sort's serial pass goes on while the first batches are drawn
+   * (ORDERING_MPVO, or automatic ordering on a non-convex mesh:
+   * vtkPTMPVOSort::BeginTraversal), the sort stage is the time the frame
+   * waited for it: its parallel part, and each wait of a batch for cells
+   * not yet placed.
+   */
   double GetLastSortTime() const { return this->LastSortTime; }
   double GetLastDecomposeTime() const { return this->LastDecomposeTime; }
   double GetLastDrawTime() const { return this->LastDrawTime; }
@@ -717,6 +724,7 @@ protected:
   bool UpdateMesh(vtkVolume* vol);
   bool UpdateColors(vtkVolume* vol);
   bool SortCells(vtkRenderer* ren, vtkVolume* vol, pt::FrameState& frame);
+  void FinishSort(pt::FrameState& frame);
   bool DrawVolume(vtkRenderer* ren, pt::CellPass& pass, pt::FrameState& frame);
   bool DrawCells(vtkOpenGLRenderWindow* renWin, pt::CellPass& pass, pt::FrameState& frame);
   bool ContinueFrame(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* program, double fraction);

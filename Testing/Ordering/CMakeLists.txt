@@ -9,13 +9,14 @@ target_include_directories(ptOrderChecker PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 set(pt_ordering_tests
   OrderingTestChecker OrderingTestConvex OrderingTestNonConvex OrderingTestCycles
-  OrderingTestFaceAdjacency OrderingTestRealData)
+  OrderingTestFaceAdjacency OrderingTestRealData OrderingTestBeginTraversal)
 pt_add_cxx_test(NAME OrderingTestChecker SOURCES OrderingTestChecker.cxx LABELS ordering)
 pt_add_cxx_test(NAME OrderingTestConvex SOURCES OrderingTestConvex.cxx
   LIBS VTK::FiltersCore VTK::CommonTransforms LABELS ordering)
 pt_add_cxx_test(NAME OrderingTestNonConvex SOURCES OrderingTestNonConvex.cxx LABELS ordering)
 pt_add_cxx_test(NAME OrderingTestCycles SOURCES OrderingTestCycles.cxx LABELS ordering)
 pt_add_cxx_test(NAME OrderingTestFaceAdjacency SOURCES OrderingTestFaceAdjacency.cxx LABELS ordering)
+pt_add_cxx_test(NAME OrderingTestBeginTraversal SOURCES OrderingTestBeginTraversal.cxx LABELS ordering)
 
 # Real data from ../shared/data (PT_DATA_DIR); skips (125) when absent.
 pt_add_cxx_test(NAME OrderingTestRealData SOURCES OrderingTestRealData.cxx
