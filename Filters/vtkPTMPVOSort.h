@@ -68,8 +68,9 @@
  * Every traversal returns every cell exactly once.
  *
  * Speed: per traversal two passes over the cells (vtkSMPTools) and a serial
- * Kahn pass (BeginTraversal runs it beside the caller's work); no allocation proportional to the mesh once the buffers are
- * sized (measured on 2 busy cores: about 50-60 ms per million tetrahedra on
+ * Kahn pass (BeginTraversal runs it beside the caller's work); no
+ * allocation proportional to the mesh once the buffers are sized
+ * (measured on 2 busy cores: about 50-60 ms per million tetrahedra on
  * a convex grid, 130-200 ms with FARTHEST_READY_FIRST; the adjacency build
  * about 0.35 s per million; about 90-110 bytes held per tetrahedron). An unchanged eye (in data coordinates), input and settings reuse
  * the previous order (GetLastOrderReused(); a changed Direction alone only
@@ -111,8 +112,8 @@ public:
    * first n cells are placed. FinishTraversal waits for the pass and does
    * what InitTraversal does after it (the cycle warning, the statistics,
    * LastTraversalTime). Until FinishTraversal the traversal's statistics
-   * and GetNextCells are not to be read; InitTraversal, BeginTraversal, a
-   * new input and the destructor finish a running pass first.
+   * are not to be read; GetNextCells, InitTraversal, BeginTraversal (a new
+   * input included) and the destructor finish a running pass first.
    */
   void BeginTraversal();
   void WaitForCells(vtkIdType count);
