@@ -17,7 +17,7 @@ namespace pt
 // there is anything to draw; DrawBatch draws them, and the driver is let
 // start on them while the next batch is made. Making counts to
 // frame.BatchTime (the decompose stage); a batch whose slots the sort has
-// not placed yet waits for them (frame.WaitForOrder).
+// not placed yet waits for them (frame.AwaitOrder).
 bool CellPass::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, FrameState& frame,
   vtkTextureObject* sceneDepth, const ABuffer* abuffer, vtkObject* owner,
   const std::function<bool(vtkShaderProgram*, double)>& goOn)
@@ -33,13 +33,7 @@ bool CellPass::Draw(vtkOpenGLRenderWindow* renWin, const MeshCache& mesh, FrameS
   for (vtkIdType first = 0; first < numCells; first += CellsPerBatch)
   {
     const vtkIdType last = std::min(numCells, first + CellsPerBatch);
-    if (frame.WaitForOrder)
-    {
-      timer->StartTimer();
-      frame.WaitForOrder(last);
-      timer->StopTimer();
-      frame.SortWaitTime += timer->GetElapsedTime();
-    }
+    frame.AwaitOrder(last);
     timer->StartTimer();
     const bool any = this->MakeBatch(mesh, frame, first, last);
     timer->StopTimer();

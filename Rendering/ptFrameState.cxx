@@ -4,7 +4,9 @@
 
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkRenderer.h"
+#include "vtkTimerLog.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,6 +51,19 @@ void FrameState::ReduceImage(double distance)
     this->Size[i] = std::max(1, std::min(this->ViewportSize[i], reduced));
   }
   this->ImageSampleDistance = distance;
+}
+
+void FrameState::AwaitOrder(vtkIdType n)
+{
+  if (!this->WaitForOrder)
+  {
+    return;
+  }
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  this->WaitForOrder(n);
+  timer->StopTimer();
+  this->SortWaitTime += timer->GetElapsedTime();
 }
 
 } // namespace pt

@@ -71,9 +71,12 @@ struct FrameState
   const vtkIdType* Order = nullptr;
   /// While the sort still places cells (vtkPTMPVOSort::BeginTraversal):
   /// returns once the first n slots of Order are final. Empty when Order is
-  /// complete. CellPass::Draw calls it before each batch; the time it waits
-  /// counts to the sort stage (SortWaitTime).
+  /// complete. Called through AwaitOrder.
   std::function<void(vtkIdType n)> WaitForOrder;
+  /// Returns once the first n slots of Order are final (at once when Order
+  /// is complete), the time waited added to SortWaitTime (the sort stage).
+  /// CellPass::Draw calls it before each batch.
+  void AwaitOrder(vtkIdType n);
   double SortWaitTime = 0;
   vtkIdType NumberOfCells = 0;
   /// Every fragment goes to the A-buffer, no cell order needed (the sort's

@@ -1137,15 +1137,7 @@ bool vtkPTVolumeMapper::DrawCells(
     }
     if (!this->LastFrontToBack)
     {
-      if (frame.WaitForOrder)
-      {
-        // Reversed whole: the rest of the sort's pass is waited for here.
-        vtkNew<vtkTimerLog> wait;
-        wait->StartTimer();
-        frame.WaitForOrder(frame.NumberOfCells);
-        wait->StopTimer();
-        frame.SortWaitTime += wait->GetElapsedTime();
-      }
+      frame.AwaitOrder(frame.NumberOfCells); // reversed whole: the sort finished
       impl.FrontToBackOrder.assign(std::make_reverse_iterator(frame.Order + frame.NumberOfCells),
         std::make_reverse_iterator(frame.Order));
       frame.Order = impl.FrontToBackOrder.data();
